@@ -1,0 +1,52 @@
+# fdem: combined finite-discrete element method for rock slopes under earthquakes.
+# One library (libfdem) and a thin executable (fdem); tests picked up deal.II-style.
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4.0 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+project(fdem CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
+endif()
+
+option(FDEM_NATIVE "Compile for the host processor (-march=native)" ON)
+
+file(GLOB_RECURSE FDEM_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+
+add_library(fdem SHARED ${FDEM_SOURCES})
+target_include_directories(fdem PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(fdem)
+if(FDEM_NATIVE)
+  target_compile_options(fdem PUBLIC -march=native)
+endif()
+
+add_executable(fdem_exe ${CMAKE_SOURCE_DIR}/source/main.cc)
+set_target_properties(fdem_exe PROPERTIES OUTPUT_NAME fdem)
+target_link_libraries(fdem_exe fdem)
+deal_ii_setup_target(fdem_exe)
+
+# Benchmarks: a separate target, never part of the test suite.
+add_executable(fdem_bench EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/bench.cc)
+target_link_libraries(fdem_bench fdem)
+deal_ii_setup_target(fdem_bench)
+add_executable(roofline_probe EXCLUDE_FROM_ALL
+  ${CMAKE_SOURCE_DIR}/bench/roofline_probe.cc)
+target_compile_options(roofline_probe PRIVATE -O3 -march=native)
+add_custom_target(bench
+  COMMAND ${CMAKE_COMMAND} -E env FDEM_PROBE=$<TARGET_FILE:roofline_probe>
+          $<TARGET_FILE:fdem_bench>
+  DEPENDS fdem_bench roofline_probe
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  USES_TERMINAL)
+
+enable_testing()
+add_subdirectory(tests)
