@@ -4,6 +4,7 @@
 #ifndef fdem_tests_tests_h
 #define fdem_tests_tests_h
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +12,42 @@
 
 namespace fdem_test
 {
+  // Writes a small input file (mesh geometry, scene) into the working
+  // directory of the test.
+  inline void
+  write_text(const std::string &file, const std::string &text)
+  {
+    std::ofstream(file) << text;
+  }
+
+  // A Gmsh rectangle [0, L] x [0, H] with structured cells (nx by ny
+  // intervals; triangles unless quads), physical surface "rock" and
+  // physical lines "bottom", "right", "top", "left".
+  inline std::string
+  rectangle_geo(const double       L,
+                const double       H,
+                const unsigned int nx,
+                const unsigned int ny,
+                const bool         quads = false)
+  {
+    std::string g;
+    g += "L = " + std::to_string(L) + "; H = " + std::to_string(H) + ";\n";
+    g += "Point(1) = {0, 0, 0}; Point(2) = {L, 0, 0};\n";
+    g += "Point(3) = {L, H, 0}; Point(4) = {0, H, 0};\n";
+    g += "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; "
+         "Line(4) = {4, 1};\n";
+    g += "Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n";
+    g += "Transfinite Curve{1, 3} = " + std::to_string(nx + 1) + ";\n";
+    g += "Transfinite Curve{2, 4} = " + std::to_string(ny + 1) + ";\n";
+    g += "Transfinite Surface{1};\n";
+    if (quads)
+      g += "Recombine Surface{1};\n";
+    g += "Physical Surface(\"rock\") = {1};\n";
+    g += "Physical Curve(\"bottom\") = {1}; Physical Curve(\"right\") = {2};\n";
+    g += "Physical Curve(\"top\") = {3}; Physical Curve(\"left\") = {4};\n";
+    return g;
+  }
+
   // Writes lines into ./output. A physics check writes the value, the
   // reference, the error and the verdict; values are rounded to a few
   // significant digits so that round-off does not change the file.
@@ -18,8 +55,9 @@ namespace fdem_test
   {
   public:
     Log()
-      : out("output")
-    {}
+        : out("output")
+    {
+    }
 
     // Relative check: |value - reference| <= tol * |reference|.
     bool
@@ -28,8 +66,8 @@ namespace fdem_test
                    const double       reference,
                    const double       tol)
     {
-      const double err = std::abs(value - reference) /
-                         std::max(std::abs(reference), 1e-300);
+      const double err =
+        std::abs(value - reference) / std::max(std::abs(reference), 1e-300);
       return write(what, value, reference, err, tol, err <= tol);
     }
 
@@ -49,7 +87,10 @@ namespace fdem_test
     check_below(const std::string &what, const double value, const double limit)
     {
       const bool ok = value <= limit;
-      std::printf("%s: value %.9g limit %.9g %s\n", what.c_str(), value, limit,
+      std::printf("%s: value %.9g limit %.9g %s\n",
+                  what.c_str(),
+                  value,
+                  limit,
                   ok ? "ok" : "FAILED");
       out << what << ": " << (ok ? "below " : "ABOVE ") << round(limit)
           << (ok ? " : ok" : " : FAILED (" + round(value) + ")") << "\n";
@@ -89,8 +130,14 @@ namespace fdem_test
           const double       tol,
           const bool         ok)
     {
-      std::printf("%s: value %.9g reference %.9g error %.3g tolerance %.3g %s\n",
-                  what.c_str(), value, reference, err, tol, ok ? "ok" : "FAILED");
+      std::printf(
+        "%s: value %.9g reference %.9g error %.3g tolerance %.3g %s\n",
+        what.c_str(),
+        value,
+        reference,
+        err,
+        tol,
+        ok ? "ok" : "FAILED");
       // The stored output holds the reference and the verdict; the measured
       // value and error go in only on failure, so that round-off changes in
       // the value do not make a passing test differ from its output file.

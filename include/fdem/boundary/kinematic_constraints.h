@@ -1,0 +1,92 @@
+#ifndef fdem_boundary_kinematic_constraints_h
+#define fdem_boundary_kinematic_constraints_h
+
+#include <fdem/core/nodal_state.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fdem
+{
+  // Prescribed motion of nodes: fixed (both components at rest), roller (the
+  // component along a normal at rest) and prescribed velocity components
+  // given as expressions of t, x, y. Applied to the half-step velocities of
+  // the central difference scheme after each update; the reaction forces'
+  // work is accumulated for the energy balance.
+  class KinematicConstraints
+  {
+  public:
+    KinematicConstraints();
+    ~KinematicConstraints();
+
+    void
+    fix(unsigned int node);
+    // Holds the velocity component along the unit normal (nx, ny). A node
+    // already held along another direction becomes fixed.
+    void
+    roller(unsigned int node, double nx, double ny);
+    // Prescribes the chosen components of the velocity of a node.
+    void
+    prescribe(unsigned int       node,
+              const std::string &vx_expression,
+              const std::string &vy_expression,
+              bool               constrain_x,
+              bool               constrain_y);
+
+    // Remembers the velocities of the constrained nodes before an update.
+    void
+    save_velocities(const NodalState &s);
+
+    // Replaces the constrained velocity components by their prescribed
+    // values at time t (the half step) and adds the reaction work done over
+    // the step since save_velocities().
+    void
+    apply(NodalState &s, double t);
+
+    // Zeroes the constrained components of a nodal vector (forces or
+    // displacement increments).
+    void
+    zero_constrained(std::vector<double> &ux, std::vector<double> &uy) const;
+
+    // Work done by the reactions so far [J/m].
+    double
+    work() const
+    {
+      return work_;
+    }
+
+    struct Entry
+    {
+      unsigned int node;
+      // Held direction(s): kind 0 = fixed, 1 = along the normal, 2 =
+      // prescribed components.
+      unsigned int kind;
+      double       nx, ny;
+      int          fx, fy; // expression index per component, -1 if free
+    };
+    const std::vector<Entry> &
+    entries() const
+    {
+      return entries_;
+    }
+    // Whether node i is constrained at all.
+    bool
+    is_constrained(unsigned int node) const;
+
+  private:
+    Entry &
+    entry(unsigned int node);
+    int
+    add_expression(const std::string &expr);
+
+    std::vector<Entry>  entries_;
+    std::vector<double> vx_before, vy_before;
+    std::vector<int>    index_of_node;
+    struct Expressions;
+    std::unique_ptr<Expressions> expressions;
+    double                       work_ = 0;
+  };
+} // namespace fdem
+
+#endif

@@ -1,0 +1,56 @@
+#ifndef fdem_core_central_difference_h
+#define fdem_core_central_difference_h
+
+#include <fdem/core/force_contributor.h>
+
+#include <vector>
+
+namespace fdem
+{
+  class KinematicConstraints;
+
+  // Explicit central difference (leap-frog) with lumped mass:
+  //   v(n+1/2) = v(n-1/2) + dt M^-1 f(n),  x(n+1) = x(n) + dt v(n+1/2),
+  // with prescribed motion applied to v(n+1/2). It only sums the force
+  // contributors; it knows nothing of the physics behind them.
+  class CentralDifference
+  {
+  public:
+    std::vector<ForceContributor *> contributors;
+    KinematicConstraints           *constraints = nullptr;
+    // Local non-viscous damping coefficient (Cundall): f -= alpha |f|
+    // sign(v); used by dynamic relaxation only.
+    double local_damping = 0;
+
+    // s.f = sum of the contributors' forces at the current state.
+    void
+    compute_forces(NodalState &s, double dt);
+
+    // One step of length dt. With keep_velocities, the velocities before
+    // the update are kept for kinetic_energy().
+    void
+    step(NodalState &s, double dt, bool keep_velocities = false);
+
+    // Kinetic energy at the last integer time level, in the product form
+    // 1/2 m v(n-1/2).v(n+1/2) that leap-frog conserves with the potential.
+    double
+    kinetic_energy(const NodalState &s) const;
+
+    // Largest eigenvalue of M^-1 K [1/s^2] for the linearisation of the
+    // forces at the current positions, by power iteration on finite
+    // differences of compute_forces (constrained components held).
+    double
+    max_eigenvalue(NodalState &s, unsigned int iterations = 300);
+
+    // Critical step 2/omega (sqrt(1+xi^2) - xi) of the damped scheme for
+    // the given largest eigenvalue, xi from the contributors' damping.
+    double
+    critical_time_step(double max_eigenvalue) const;
+
+  private:
+    std::vector<double> vx_old, vy_old;
+    bool                have_old = false;
+  };
+} // namespace fdem
+
+#endif

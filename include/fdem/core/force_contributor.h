@@ -1,0 +1,69 @@
+#ifndef fdem_core_force_contributor_h
+#define fdem_core_force_contributor_h
+
+#include <fdem/core/nodal_state.h>
+
+#include <string>
+#include <vector>
+
+namespace fdem
+{
+  // One line of the energy balance: its name (a CSV column), its value [J/m]
+  // and what kind of term it is. The balance is
+  //   kinetic + sum(stored) + sum(dissipated) - sum(work) = constant.
+  struct EnergyTerm
+  {
+    enum Kind
+    {
+      stored,
+      dissipated,
+      work
+    };
+    std::string name;
+    double      value;
+    Kind        kind;
+  };
+
+  // Every physical effect (elasticity of the continuum, cohesive interfaces,
+  // gravity, contact, absorbing boundaries, ...) is a force contributor. The
+  // integrator only sums contributors; it knows nothing of cracks or contact.
+  class ForceContributor
+  {
+  public:
+    virtual ~ForceContributor() = default;
+
+    // A short name, used in messages and timings.
+    virtual std::string
+    name() const = 0;
+
+    // Adds this effect's forces at the current positions (and half-step
+    // velocities) to s.fx, s.fy. The time step is passed for effects that
+    // integrate a dissipation rate.
+    virtual void
+    add_forces(NodalState &s, double dt) = 0;
+
+    // Called once after the positions have been advanced to t + dt: update
+    // histories (damage, slip, contact lists).
+    virtual void
+    end_step(const NodalState &)
+    {
+    }
+
+    // Appends this contributor's terms of the energy balance at state s.
+    virtual void
+    energy(const NodalState &, std::vector<EnergyTerm> &) const
+    {
+    }
+
+    // Fraction of critical damping this effect adds at the highest
+    // frequency omega [rad/s] of the mesh (for the stable time step of a
+    // damped central difference scheme). Zero for undamped effects.
+    virtual double
+    damping_ratio_at(double /*omega*/) const
+    {
+      return 0.;
+    }
+  };
+} // namespace fdem
+
+#endif

@@ -1,0 +1,119 @@
+#ifndef fdem_core_simulation_h
+#define fdem_core_simulation_h
+
+#include <fdem/core/force_contributor.h>
+#include <fdem/core/nodal_state.h>
+#include <fdem/scene/parameters.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fdem
+{
+  // What a run reports at its end.
+  struct RunSummary
+  {
+    unsigned long steps            = 0;
+    double        time             = 0;
+    double        time_step        = 0;
+    double        stable_time_step = 0;
+    double        wall_seconds     = 0;
+    double        ns_per_cell_step = 0;
+    double        energy_error     = 0; // relative, see energy_balance_error()
+    unsigned int  n_cells          = 0;
+    unsigned int  n_nodes          = 0;
+  };
+
+  // A scene set up from its parameters and run: bodies (deal.II meshes and
+  // DoFs), the force contributors, the prescribed motion, the explicit
+  // integrator and the output. This header is kept free of deal.II so that
+  // tests and tools compile fast.
+  class Simulation
+  {
+  public:
+    // Reads the mesh and sets up everything; throws InputError on bad
+    // input, before any work is done.
+    explicit Simulation(const Parameters &parameters);
+    ~Simulation();
+
+    // Initial state (static solve, dynamic relaxation) and time step.
+    void
+    initialize();
+
+    // Runs to the end time with output; returns the summary.
+    RunSummary
+    run();
+
+    // Advances n steps without output (for tests and tools).
+    void
+    advance(unsigned long n_steps);
+
+    const Parameters &
+    parameters() const;
+    NodalState &
+    state();
+    double
+    time_step() const;
+    double
+    stable_time_step() const;
+
+    // Energy balance: the terms, the kinetic energy (product form at the
+    // last step) and the relative error |E(t) - E(0)| / scale, where E is
+    // kinetic + stored + dissipated - work and scale the largest, seen so
+    // far, of the kinetic energy, the sum of the magnitudes of the stored
+    // terms, the dissipation and the work.
+    std::vector<EnergyTerm>
+    energy_terms() const;
+    double
+    kinetic_energy() const;
+    double
+    energy_balance_error();
+
+    // Probes.
+    unsigned int
+    n_cells() const;
+    unsigned int
+    n_bodies() const;
+    unsigned int
+    n_interfaces() const;
+    // Mass of body b from the lumped nodal masses, and from rho * area.
+    double
+    lumped_mass(unsigned int b) const;
+    double
+    body_mass(unsigned int b) const;
+    unsigned int
+    body_index(const std::string &name) const;
+    // Nearest node to a reference point, optionally within a body.
+    unsigned int
+    nearest_node(double X, double Y, int body = -1) const;
+    // Cauchy stress (xx, yy, xy, zz) of the cell of body b whose reference
+    // centre is nearest to (X, Y).
+    std::array<double, 4>
+    stress_near(double X, double Y, unsigned int b) const;
+    // Smallest det F over the mesh.
+    double
+    min_jacobian() const;
+
+    struct Impl;
+
+  private:
+    std::unique_ptr<Impl> impl;
+  };
+
+  // Owns what a process needs around the library: MPI (for Trilinos) and
+  // the thread count. Construct one in main().
+  class Session
+  {
+  public:
+    Session(int &argc, char **&argv, unsigned int threads = 1);
+    ~Session();
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl;
+  };
+} // namespace fdem
+
+#endif

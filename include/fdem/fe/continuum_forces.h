@@ -1,0 +1,91 @@
+#ifndef fdem_fe_continuum_forces_h
+#define fdem_fe_continuum_forces_h
+
+#include <fdem/core/force_contributor.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace fdem
+{
+  class Body;
+
+  // Internal forces of the deforming bodies: total Lagrangian, deformation
+  // gradient F per quadrature point, compressible neo-Hookean law
+  //   P = mu (F - F^-T) + lambda ln(J) F^-T   (plane strain),
+  // whose small-strain limit is isotropic linear elasticity with the given E
+  // and nu, and which gives zero stress under rigid rotations of any size.
+  // Optional viscosity adds the Cauchy stress 2 eta D, D = sym(dF/dt F^-1).
+  // Constant-strain triangles (one point) and bilinear quadrilaterals (2x2
+  // Gauss points). Shape gradients and weights are computed once with deal.II
+  // FEValues; the per-step loop runs on these flat arrays.
+  class ContinuumForces : public ForceContributor
+  {
+  public:
+    // Adds the cells of a body, whose nodes are numbered from
+    // body.first_node in the nodal arrays; also adds the lumped masses.
+    void
+    add_body(const Body &body, std::vector<double> &lumped_mass);
+
+    std::string
+    name() const override
+    {
+      return "continuum";
+    }
+
+    void
+    add_forces(NodalState &s, double dt) override;
+
+    void
+    energy(const NodalState &s, std::vector<EnergyTerm> &terms) const override;
+
+    double
+    damping_ratio_at(double omega) const override;
+
+    // Cauchy stress (xx, yy, xy, zz) [Pa] of every cell of body b, averaged
+    // over its quadrature points, in the body's active cell order.
+    std::vector<std::array<double, 4>>
+    cell_stress(const NodalState &s, unsigned int b) const;
+
+    // Smallest Jacobian det(F) over all quadrature points, and where.
+    double
+    min_jacobian(const NodalState &s,
+                 unsigned int     &block,
+                 unsigned int     &cell) const;
+
+    unsigned int
+    n_cells() const;
+
+    // One block per body: cells of one shape and one material.
+    struct Block
+    {
+      unsigned int              body;
+      unsigned int              nodes_per_cell;
+      unsigned int              n_q;
+      double                    mu, lambda, eta;
+      std::vector<unsigned int> nodes; // n_cells * nodes_per_cell
+      // Triangles: (dN1/dX, dN1/dY, dN2/dX, dN2/dY) per cell, dN0 = -dN1-dN2.
+      // Quadrilaterals: dN_a/dX, dN_a/dY for every point and node.
+      std::vector<double> grad;
+      std::vector<double> JxW; // n_cells * n_q
+      unsigned int
+      n_cells() const
+      {
+        return JxW.size() / n_q;
+      }
+    };
+    const std::vector<Block> &
+    blocks() const
+    {
+      return blocks_;
+    }
+
+  private:
+    std::vector<Block> blocks_;
+    double             viscous_dissipation = 0;
+    double             max_eta_over_mu     = 0;
+  };
+} // namespace fdem
+
+#endif

@@ -1,0 +1,33 @@
+#ifndef fdem_io_energy_log_h
+#define fdem_io_energy_log_h
+
+#include <fdem/core/force_contributor.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fdem
+{
+  // The energy balance over time as CSV: time, step, kinetic, one column
+  // per energy term (stored, dissipated, work) and the relative balance
+  // error. Rows are written whole and flushed, so a killed run leaves a
+  // readable file.
+  class EnergyLog
+  {
+  public:
+    explicit EnergyLog(const std::string &file);
+    void
+    write(double                         time,
+          unsigned long                  step,
+          double                         kinetic,
+          const std::vector<EnergyTerm> &terms,
+          double                         balance_error);
+
+  private:
+    std::ofstream out;
+    bool          header_written = false;
+  };
+} // namespace fdem
+
+#endif

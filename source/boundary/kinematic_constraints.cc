@@ -1,0 +1,188 @@
+#include <deal.II/base/function_parser.h>
+
+#include <fdem/boundary/kinematic_constraints.h>
+#include <fdem/scene/parameters.h>
+
+#include <cmath>
+#include <map>
+
+namespace fdem
+{
+  struct KinematicConstraints::Expressions
+  {
+    std::vector<std::unique_ptr<dealii::FunctionParser<2>>> functions;
+    std::map<std::string, int>                              index;
+  };
+
+  KinematicConstraints::KinematicConstraints()
+      : expressions(std::make_unique<Expressions>())
+  {
+  }
+
+  KinematicConstraints::~KinematicConstraints() = default;
+
+  KinematicConstraints::Entry &
+  KinematicConstraints::entry(const unsigned int node)
+  {
+    if (node >= index_of_node.size())
+      index_of_node.resize(node + 1, -1);
+    if (index_of_node[node] < 0)
+      {
+        index_of_node[node] = entries_.size();
+        entries_.push_back({node, 3, 0, 0, -1, -1});
+      }
+    return entries_[index_of_node[node]];
+  }
+
+  bool
+  KinematicConstraints::is_constrained(const unsigned int node) const
+  {
+    return node < index_of_node.size() && index_of_node[node] >= 0;
+  }
+
+  void
+  KinematicConstraints::fix(const unsigned int node)
+  {
+    auto &e = entry(node);
+    e.kind  = 0;
+  }
+
+  void
+  KinematicConstraints::roller(const unsigned int node,
+                               const double       nx,
+                               const double       ny)
+  {
+    auto &e = entry(node);
+    if (e.kind == 0 || e.kind == 2)
+      return;
+    if (e.kind == 1)
+      {
+        // Already held along a normal: a second, different normal fixes it.
+        if (std::abs(e.nx * ny - e.ny * nx) > 1e-6)
+          e.kind = 0;
+        return;
+      }
+    e.kind = 1;
+    e.nx   = nx;
+    e.ny   = ny;
+  }
+
+  int
+  KinematicConstraints::add_expression(const std::string &expr)
+  {
+    const auto it = expressions->index.find(expr);
+    if (it != expressions->index.end())
+      return it->second;
+    auto f = std::make_unique<dealii::FunctionParser<2>>(1);
+    try
+      {
+        f->initialize("x,y,t", expr, {{"pi", M_PI}}, true);
+      }
+    catch (...)
+      {
+        throw InputError("cannot parse the velocity expression '" + expr +
+                         "': expected a muparser expression of t, x, y");
+      }
+    const int i = expressions->functions.size();
+    expressions->functions.push_back(std::move(f));
+    expressions->index[expr] = i;
+    return i;
+  }
+
+  void
+  KinematicConstraints::prescribe(const unsigned int node,
+                                  const std::string &vx_expression,
+                                  const std::string &vy_expression,
+                                  const bool         constrain_x,
+                                  const bool         constrain_y)
+  {
+    const int fx = constrain_x ? add_expression(vx_expression) : -1;
+    const int fy = constrain_y ? add_expression(vy_expression) : -1;
+    auto     &e  = entry(node);
+    e.kind       = 2;
+    e.fx         = fx;
+    e.fy         = fy;
+  }
+
+  void
+  KinematicConstraints::save_velocities(const NodalState &s)
+  {
+    vx_before.resize(entries_.size());
+    vy_before.resize(entries_.size());
+    for (std::size_t k = 0; k < entries_.size(); ++k)
+      {
+        vx_before[k] = s.vx[entries_[k].node];
+        vy_before[k] = s.vy[entries_[k].node];
+      }
+  }
+
+  void
+  KinematicConstraints::apply(NodalState &s, const double t)
+  {
+    for (auto &f : expressions->functions)
+      f->set_time(t);
+    double W = 0;
+    for (std::size_t k = 0; k < entries_.size(); ++k)
+      {
+        const auto        &e  = entries_[k];
+        const unsigned int i  = e.node;
+        const double       wx = s.vx[i], wy = s.vy[i]; // free update
+        double             px = wx, py = wy;
+        switch (e.kind)
+          {
+            case 0:
+              px = py = 0;
+              break;
+              case 1: {
+                const double vn = wx * e.nx + wy * e.ny;
+                px              = wx - vn * e.nx;
+                py              = wy - vn * e.ny;
+                break;
+              }
+              case 2: {
+                const dealii::Point<2> p(s.x[i], s.y[i]);
+                if (e.fx >= 0)
+                  px = expressions->functions[e.fx]->value(p);
+                if (e.fy >= 0)
+                  py = expressions->functions[e.fy]->value(p);
+                break;
+              }
+            default:
+              break;
+          }
+        // Reaction R = m (v_prescribed - v_free) / dt, working over the
+        // step on the mean velocity.
+        const double m = s.mass[i];
+        W += m * ((px - wx) * 0.5 * (px + vx_before[k]) +
+                  (py - wy) * 0.5 * (py + vy_before[k]));
+        s.vx[i] = px;
+        s.vy[i] = py;
+      }
+    work_ += W;
+  }
+
+  void
+  KinematicConstraints::zero_constrained(std::vector<double> &ux,
+                                         std::vector<double> &uy) const
+  {
+    for (const auto &e : entries_)
+      {
+        const unsigned int i = e.node;
+        if (e.kind == 0)
+          ux[i] = uy[i] = 0;
+        else if (e.kind == 1)
+          {
+            const double un = ux[i] * e.nx + uy[i] * e.ny;
+            ux[i] -= un * e.nx;
+            uy[i] -= un * e.ny;
+          }
+        else if (e.kind == 2)
+          {
+            if (e.fx >= 0)
+              ux[i] = 0;
+            if (e.fy >= 0)
+              uy[i] = 0;
+          }
+      }
+  }
+} // namespace fdem

@@ -1,0 +1,167 @@
+#include <fdem/boundary/kinematic_constraints.h>
+#include <fdem/core/central_difference.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace fdem
+{
+  void
+  CentralDifference::compute_forces(NodalState &s, const double dt)
+  {
+    std::fill(s.fx.begin(), s.fx.end(), 0.);
+    std::fill(s.fy.begin(), s.fy.end(), 0.);
+    for (auto *c : contributors)
+      c->add_forces(s, dt);
+  }
+
+  void
+  CentralDifference::step(NodalState &s, const double dt, const bool keep)
+  {
+    compute_forces(s, dt);
+    const std::size_t n = s.n_nodes();
+    if (keep)
+      {
+        vx_old   = s.vx;
+        vy_old   = s.vy;
+        have_old = true;
+      }
+    else
+      have_old = false;
+    if (constraints)
+      constraints->save_velocities(s);
+
+    double       *vx = s.vx.data(), *vy = s.vy.data();
+    const double *fx = s.fx.data(), *fy = s.fy.data(), *im = s.inv_mass.data();
+    if (local_damping > 0)
+      {
+        const double a = local_damping;
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            const double gx = fx[i] - a * std::abs(fx[i]) *
+                                        (vx[i] > 0 ? 1 :
+                                         vx[i] < 0 ? -1 :
+                                                     0);
+            const double gy = fy[i] - a * std::abs(fy[i]) *
+                                        (vy[i] > 0 ? 1 :
+                                         vy[i] < 0 ? -1 :
+                                                     0);
+            vx[i] += dt * gx * im[i];
+            vy[i] += dt * gy * im[i];
+          }
+      }
+    else
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          vx[i] += dt * fx[i] * im[i];
+          vy[i] += dt * fy[i] * im[i];
+        }
+    if (constraints)
+      constraints->apply(s, s.time + 0.5 * dt);
+
+    double *x = s.x.data(), *y = s.y.data();
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        x[i] += dt * vx[i];
+        y[i] += dt * vy[i];
+      }
+    s.time += dt;
+    ++s.step;
+    for (auto *c : contributors)
+      c->end_step(s);
+  }
+
+  double
+  CentralDifference::kinetic_energy(const NodalState &s) const
+  {
+    double K = 0;
+    for (std::size_t i = 0; i < s.n_nodes(); ++i)
+      K += have_old ? s.mass[i] * (vx_old[i] * s.vx[i] + vy_old[i] * s.vy[i]) :
+                      s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
+    return 0.5 * K;
+  }
+
+  double
+  CentralDifference::max_eigenvalue(NodalState        &s,
+                                    const unsigned int iterations)
+  {
+    const std::size_t n = s.n_nodes();
+    if (n == 0)
+      return 0;
+    const auto x0 = s.x, y0 = s.y, vx0 = s.vx, vy0 = s.vy;
+    std::fill(s.vx.begin(), s.vx.end(), 0.);
+    std::fill(s.vy.begin(), s.vy.end(), 0.);
+    compute_forces(s, 0);
+    const auto f0x = s.fx, f0y = s.fy;
+
+    double L = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      L = std::max({L, std::abs(x0[i] - x0[0]), std::abs(y0[i] - y0[0])});
+    const double eps = 1e-7 * std::max(L, 1e-3);
+
+    // Power iteration in the mass-weighted inner product on w.
+    std::mt19937                           gen(42);
+    std::uniform_real_distribution<double> dist(-1, 1);
+    std::vector<double>                    wx(n), wy(n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        wx[i] = dist(gen);
+        wy[i] = dist(gen);
+      }
+    double lambda = 0;
+    for (unsigned int it = 0; it < iterations; ++it)
+      {
+        if (constraints)
+          constraints->zero_constrained(wx, wy);
+        double wmax = 0;
+        for (std::size_t i = 0; i < n; ++i)
+          wmax = std::max({wmax, std::abs(wx[i]), std::abs(wy[i])});
+        if (wmax == 0)
+          break;
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            wx[i] /= wmax;
+            wy[i] /= wmax;
+            s.x[i] = x0[i] + eps * wx[i];
+            s.y[i] = y0[i] + eps * wy[i];
+          }
+        compute_forces(s, 0);
+        // K w = -(f(x0 + eps w) - f(x0)) / eps; Rayleigh quotient
+        // w.K w / w.M w, then w <- M^-1 K w.
+        double num = 0, den = 0;
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            const double kx = -(s.fx[i] - f0x[i]) / eps;
+            const double ky = -(s.fy[i] - f0y[i]) / eps;
+            num += wx[i] * kx + wy[i] * ky;
+            den += s.mass[i] * (wx[i] * wx[i] + wy[i] * wy[i]);
+            wx[i] = kx * s.inv_mass[i];
+            wy[i] = ky * s.inv_mass[i];
+          }
+        const double lambda_new = den > 0 ? num / den : 0;
+        const bool   converged =
+          it > 20 && std::abs(lambda_new - lambda) < 1e-5 * lambda_new;
+        lambda = std::max(lambda, lambda_new);
+        if (converged)
+          break;
+      }
+    s.x  = x0;
+    s.y  = y0;
+    s.vx = vx0;
+    s.vy = vy0;
+    return lambda;
+  }
+
+  double
+  CentralDifference::critical_time_step(const double max_eigenvalue) const
+  {
+    if (max_eigenvalue <= 0)
+      return 1e30;
+    const double omega = std::sqrt(max_eigenvalue);
+    double       xi    = 0;
+    for (auto *c : contributors)
+      xi += c->damping_ratio_at(omega);
+    return 2. / omega * (std::sqrt(1 + xi * xi) - xi);
+  }
+} // namespace fdem

@@ -1,0 +1,563 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
+
+#include <fdem/boundary/kinematic_constraints.h>
+#include <fdem/core/central_difference.h>
+#include <fdem/core/simulation.h>
+#include <fdem/discrete/cohesive_interfaces.h>
+#include <fdem/fe/body.h>
+#include <fdem/fe/continuum_forces.h>
+#include <fdem/fe/geostatic_solver.h>
+#include <fdem/fe/gravity.h>
+#include <fdem/io/energy_log.h>
+#include <fdem/io/snapshot_writer.h>
+#include <fdem/scene/mesh_reader.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace fdem
+{
+  struct Simulation::Impl
+  {
+    Parameters                         prm;
+    SceneMesh                          mesh;
+    std::vector<std::unique_ptr<Body>> bodies;
+    NodalState                         s;
+    ContinuumForces                    continuum;
+    CohesiveInterfaces                 interfaces;
+    Gravity                            gravity;
+    KinematicConstraints               constraints;
+    CentralDifference                  integrator;
+
+    double              dt           = 0;
+    double              dt_stable    = 0;
+    double              energy0      = 0;
+    double              energy_scale = 0;
+    std::vector<double> x_start, y_start;
+    bool                initialized = false;
+
+    explicit Impl(const Parameters &p);
+    void
+    build_constraints();
+    void
+    relax();
+    double
+    total_energy(std::vector<EnergyTerm> &terms) const;
+    std::string
+    output_directory() const
+    {
+      return prm.scene.output_directory + "/" + prm.scene.name;
+    }
+  };
+
+  Simulation::Impl::Impl(const Parameters &p)
+      : prm(p)
+  {
+    const std::string mesh_file = prm.resolve(prm.scene.mesh_file);
+    mesh                        = SceneMesh::read(mesh_file);
+
+    // Every physical surface must be a body with a material, and every
+    // body must be a physical surface.
+    for (const auto &r : mesh.surfaces)
+      if (!prm.find_body(r.name))
+        throw InputError(prm.file + ": the mesh " + mesh_file +
+                         " has a physical surface '" + r.name +
+                         "' that is not a body: add it to 'Bodies/Names' "
+                         "with a subsection 'Body " +
+                         r.name + "' giving its material");
+    unsigned int first = 0;
+    for (const auto &bp : prm.bodies)
+      {
+        const auto *region = mesh.find_surface(bp.name);
+        if (!region)
+          throw InputError(prm.file + ": body '" + bp.name +
+                           "' (entry 'Bodies/Names') is not a physical "
+                           "surface of the mesh " +
+                           mesh_file);
+        bodies.push_back(std::make_unique<Body>(
+          bp, mesh, *region, bodies.size(), first, mesh_file));
+        first += bodies.back()->n_nodes;
+      }
+
+    s.resize(first);
+    for (const auto &b : bodies)
+      for (unsigned int k = 0; k < b->n_nodes; ++k)
+        {
+          const auto &v = b->triangulation.get_vertices()[b->node_vertex[k]];
+          const unsigned int g = b->first_node + k;
+          s.X[g] = s.x[g] = v[0];
+          s.Y[g] = s.y[g] = v[1];
+          s.body[g]       = b->index;
+        }
+    for (const auto &b : bodies)
+      {
+        continuum.add_body(*b, s.mass);
+        if (b->discontinuous)
+          interfaces.add_body(*b);
+      }
+    for (std::size_t i = 0; i < s.n_nodes(); ++i)
+      s.inv_mass[i] = 1. / s.mass[i];
+    for (const auto &b : bodies)
+      gravity.set_body(s,
+                       b->first_node,
+                       b->n_nodes,
+                       prm.scene.gravity[0] * b->parameters.gravity_factor,
+                       prm.scene.gravity[1] * b->parameters.gravity_factor);
+
+    integrator.contributors.push_back(&continuum);
+    if (interfaces.n_interfaces() > 0)
+      integrator.contributors.push_back(&interfaces);
+    integrator.contributors.push_back(&gravity);
+    build_constraints();
+    integrator.constraints = &constraints;
+  }
+
+  void
+  Simulation::Impl::build_constraints()
+  {
+    for (const auto &bc : prm.boundaries)
+      {
+        const auto *line = mesh.find_line(bc.name);
+        if (!line)
+          throw InputError(prm.file + ": boundary '" + bc.name +
+                           "' (entry 'Boundaries/Names') is not a physical "
+                           "line of the mesh " +
+                           prm.resolve(prm.scene.mesh_file));
+        if (bc.type == BoundaryParameters::Type::free)
+          continue;
+        for (const auto &b : bodies)
+          {
+            // Nodes of this body at each vertex.
+            std::vector<std::vector<unsigned int>> at_vertex(
+              b->triangulation.n_vertices());
+            for (unsigned int k = 0; k < b->n_nodes; ++k)
+              at_vertex[b->node_vertex[k]].push_back(b->first_node + k);
+            for (const auto &seg : line->cells)
+              {
+                const unsigned int v0 = b->point_vertex[seg[0]];
+                const unsigned int v1 = b->point_vertex[seg[1]];
+                if (v0 == dealii::numbers::invalid_unsigned_int ||
+                    v1 == dealii::numbers::invalid_unsigned_int)
+                  continue;
+                const auto &p0 = mesh.points[seg[0]], &p1 = mesh.points[seg[1]];
+                const double tx = p1[0] - p0[0], ty = p1[1] - p0[1];
+                const double l = std::hypot(tx, ty);
+                for (const unsigned int v : {v0, v1})
+                  for (const unsigned int node : at_vertex[v])
+                    switch (bc.type)
+                      {
+                        case BoundaryParameters::Type::fixed:
+                          constraints.fix(node);
+                          break;
+                        case BoundaryParameters::Type::roller:
+                          constraints.roller(node, -ty / l, tx / l);
+                          break;
+                        case BoundaryParameters::Type::velocity:
+                          constraints.prescribe(node,
+                                                bc.velocity_x,
+                                                bc.velocity_y,
+                                                bc.constrain_x,
+                                                bc.constrain_y);
+                          break;
+                        default:
+                          break;
+                      }
+              }
+          }
+      }
+  }
+
+  void
+  Simulation::Impl::relax()
+  {
+    const auto &ip   = prm.initial_state;
+    double      wmax = 0;
+    for (std::size_t i = 0; i < s.n_nodes(); ++i)
+      wmax = std::max(wmax,
+                      std::hypot(gravity.weight_x()[i], gravity.weight_y()[i]));
+    if (wmax == 0)
+      return;
+    integrator.local_damping = ip.relaxation_damping;
+    std::vector<double> rx, ry;
+    for (unsigned long k = 0; k < ip.max_relaxation_steps; ++k)
+      {
+        integrator.step(s, dt);
+        if (k % 10 == 0)
+          {
+            rx = s.fx;
+            ry = s.fy;
+            constraints.zero_constrained(rx, ry);
+            double rmax = 0;
+            for (std::size_t i = 0; i < s.n_nodes(); ++i)
+              rmax = std::max(rmax, std::hypot(rx[i], ry[i]));
+            if (rmax < ip.relaxation_tolerance * wmax)
+              break;
+          }
+      }
+    integrator.local_damping = 0;
+    std::fill(s.vx.begin(), s.vx.end(), 0.);
+    std::fill(s.vy.begin(), s.vy.end(), 0.);
+    s.time = 0;
+    s.step = 0;
+  }
+
+  double
+  Simulation::Impl::total_energy(std::vector<EnergyTerm> &terms) const
+  {
+    terms.clear();
+    for (const auto *c : integrator.contributors)
+      c->energy(s, terms);
+    terms.push_back({"boundary work", constraints.work(), EnergyTerm::work});
+    double E = integrator.kinetic_energy(s);
+    for (const auto &t : terms)
+      E += t.kind == EnergyTerm::work ? -t.value : t.value;
+    return E;
+  }
+
+  Simulation::Simulation(const Parameters &parameters)
+      : impl(std::make_unique<Impl>(parameters))
+  {
+  }
+
+  Simulation::~Simulation() = default;
+
+  void
+  Simulation::initialize()
+  {
+    auto &m = *impl;
+    auto &s = m.s;
+
+    // Stable step from the linearised scene at the reference state.
+    const double lambda = m.integrator.max_eigenvalue(s);
+    m.dt_stable         = m.integrator.critical_time_step(lambda);
+    if (m.prm.time.time_step > 0)
+      {
+        if (m.prm.time.time_step > m.dt_stable)
+          {
+            std::ostringstream msg;
+            msg << m.prm.file
+                << ": entry 'Time/Time step' = " << m.prm.time.time_step
+                << " s is above the stable limit of this scene, " << m.dt_stable
+                << " s (largest frequency of the mesh and penalties); "
+                   "use at most that, or 0 for the automatic step";
+            throw InputError(msg.str());
+          }
+        m.dt = m.prm.time.time_step;
+      }
+    else
+      m.dt = m.prm.time.safety_factor * m.dt_stable;
+
+    auto forces = [&m](NodalState &st) { m.integrator.compute_forces(st, 0); };
+    if (m.prm.initial_state.static_solve)
+      for (const auto &b : m.bodies)
+        if (!b->discontinuous)
+          {
+            const auto r =
+              solve_geostatic(*b,
+                              s,
+                              m.constraints,
+                              forces,
+                              m.prm.initial_state.solver_tolerance);
+            if (r.newton_iterations > 0 && !r.solved)
+              std::cerr << "fdem: warning: the static solve of body '"
+                        << b->parameters.name
+                        << "' stopped at a relative residual of " << r.residual
+                        << "\n";
+          }
+    if (m.prm.initial_state.dynamic_relaxation)
+      m.relax();
+
+    for (const auto &b : m.bodies)
+      for (unsigned int k = 0; k < b->n_nodes; ++k)
+        {
+          s.vx[b->first_node + k] = b->parameters.initial_velocity[0];
+          s.vy[b->first_node + k] = b->parameters.initial_velocity[1];
+        }
+    m.x_start = s.x;
+    m.y_start = s.y;
+    std::vector<EnergyTerm> terms;
+    m.energy0      = m.total_energy(terms);
+    m.energy_scale = 0;
+    m.initialized  = true;
+  }
+
+  void
+  Simulation::advance(const unsigned long n_steps)
+  {
+    if (!impl->initialized)
+      initialize();
+    for (unsigned long k = 0; k < n_steps; ++k)
+      impl->integrator.step(impl->s, impl->dt, k + 1 == n_steps);
+  }
+
+  double
+  Simulation::energy_balance_error()
+  {
+    auto                   &m = *impl;
+    std::vector<EnergyTerm> terms;
+    const double            E      = m.total_energy(terms);
+    double                  scale  = m.integrator.kinetic_energy(m.s);
+    double                  stored = 0;
+    for (const auto &t : terms)
+      if (t.kind == EnergyTerm::stored)
+        stored += std::abs(t.value);
+      else
+        scale = std::max(scale, std::abs(t.value));
+    scale          = std::max(scale, stored);
+    m.energy_scale = std::max(m.energy_scale, scale);
+    return m.energy_scale > 0 ? std::abs(E - m.energy0) / m.energy_scale : 0.;
+  }
+
+  RunSummary
+  Simulation::run()
+  {
+    if (!impl->initialized)
+      initialize();
+    auto       &m   = *impl;
+    auto       &s   = m.s;
+    const auto &op  = m.prm.output;
+    const auto  dir = m.output_directory();
+    std::filesystem::create_directories(dir);
+
+    std::vector<const Body *> bodies;
+    for (const auto &b : m.bodies)
+      bodies.push_back(b.get());
+    SnapshotWriter snapshots(dir);
+    EnergyLog      energy_log(dir + "/energy.csv");
+
+    const double t_end        = m.prm.time.end_time;
+    const auto   max_steps    = m.prm.time.max_steps;
+    auto         write_energy = [&]() {
+      std::vector<EnergyTerm> terms;
+      m.total_energy(terms);
+      const double err = energy_balance_error();
+      energy_log.write(
+        s.time, s.step, m.integrator.kinetic_energy(s), terms, err);
+    };
+    if (op.write_vtu)
+      snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+    write_energy();
+
+    double        next_vtu   = op.vtu_interval > 0 ? op.vtu_interval : t_end;
+    double        next_csv   = op.csv_interval;
+    const auto    t0         = std::chrono::steady_clock::now();
+    auto          last_print = t0;
+    const double  eps        = 1e-9 * m.dt;
+    unsigned long n          = 0;
+    while (s.time < t_end - eps && n < max_steps)
+      {
+        const double t_next = s.time + m.dt;
+        const bool csv_due = op.csv_interval == 0 || t_next >= next_csv - eps ||
+                             t_next >= t_end - eps;
+        m.integrator.step(s, m.dt, csv_due);
+        ++n;
+        if (csv_due)
+          {
+            write_energy();
+            while (next_csv <= s.time + eps)
+              next_csv += op.csv_interval > 0 ? op.csv_interval : m.dt;
+          }
+        if (op.write_vtu && (s.time >= next_vtu - eps || s.time >= t_end - eps))
+          {
+            snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+            while (next_vtu <= s.time + eps)
+              next_vtu += op.vtu_interval > 0 ? op.vtu_interval : t_end;
+          }
+        if (op.progress && (n & 255) == 0)
+          {
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - last_print).count() > 2)
+              {
+                last_print = now;
+                const double w =
+                  std::chrono::duration<double>(now - t0).count();
+                const double sps = n / w;
+                const double eta = (t_end - s.time) / m.dt / sps;
+                std::fprintf(stderr,
+                             "\rt = %.4g / %.4g s, step %lu, %.0f steps/s, "
+                             "ETA %.0f s   ",
+                             s.time,
+                             t_end,
+                             s.step,
+                             sps,
+                             eta);
+              }
+          }
+      }
+    const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+        .count();
+    if (op.progress)
+      std::fprintf(stderr, "\n");
+
+    RunSummary r;
+    r.steps            = s.step;
+    r.time             = s.time;
+    r.time_step        = m.dt;
+    r.stable_time_step = m.dt_stable;
+    r.wall_seconds     = wall;
+    r.n_cells          = m.continuum.n_cells();
+    r.n_nodes          = s.n_nodes();
+    r.ns_per_cell_step = n > 0 ? 1e9 * wall / (double(n) * r.n_cells) : 0;
+    r.energy_error     = energy_balance_error();
+    return r;
+  }
+
+  const Parameters &
+  Simulation::parameters() const
+  {
+    return impl->prm;
+  }
+
+  NodalState &
+  Simulation::state()
+  {
+    return impl->s;
+  }
+
+  double
+  Simulation::time_step() const
+  {
+    return impl->dt;
+  }
+
+  double
+  Simulation::stable_time_step() const
+  {
+    return impl->dt_stable;
+  }
+
+  std::vector<EnergyTerm>
+  Simulation::energy_terms() const
+  {
+    std::vector<EnergyTerm> terms;
+    impl->total_energy(terms);
+    return terms;
+  }
+
+  double
+  Simulation::kinetic_energy() const
+  {
+    return impl->integrator.kinetic_energy(impl->s);
+  }
+
+  unsigned int
+  Simulation::n_cells() const
+  {
+    return impl->continuum.n_cells();
+  }
+
+  unsigned int
+  Simulation::n_bodies() const
+  {
+    return impl->bodies.size();
+  }
+
+  unsigned int
+  Simulation::n_interfaces() const
+  {
+    return impl->interfaces.n_interfaces();
+  }
+
+  double
+  Simulation::lumped_mass(const unsigned int b) const
+  {
+    double      m    = 0;
+    const auto &body = *impl->bodies.at(b);
+    for (unsigned int k = 0; k < body.n_nodes; ++k)
+      m += impl->s.mass[body.first_node + k];
+    return m;
+  }
+
+  double
+  Simulation::body_mass(const unsigned int b) const
+  {
+    const auto &body = *impl->bodies.at(b);
+    double      area = 0;
+    for (const auto &cell : body.triangulation.active_cell_iterators())
+      area += cell->measure();
+    return area * body.parameters.material.density;
+  }
+
+  unsigned int
+  Simulation::body_index(const std::string &name) const
+  {
+    for (const auto &b : impl->bodies)
+      if (b->parameters.name == name)
+        return b->index;
+    throw InputError("no body named '" + name + "'");
+  }
+
+  unsigned int
+  Simulation::nearest_node(const double X, const double Y, const int body) const
+  {
+    const auto  &s    = impl->s;
+    unsigned int best = 0;
+    double       d2   = std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < s.n_nodes(); ++i)
+      {
+        if (body >= 0 && s.body[i] != static_cast<unsigned int>(body))
+          continue;
+        const double d =
+          (s.X[i] - X) * (s.X[i] - X) + (s.Y[i] - Y) * (s.Y[i] - Y);
+        if (d < d2)
+          {
+            d2   = d;
+            best = i;
+          }
+      }
+    return best;
+  }
+
+  std::array<double, 4>
+  Simulation::stress_near(const double       X,
+                          const double       Y,
+                          const unsigned int b) const
+  {
+    const auto  &body   = *impl->bodies.at(b);
+    const auto   stress = impl->continuum.cell_stress(impl->s, b);
+    unsigned int best   = 0;
+    double       d2     = std::numeric_limits<double>::max();
+    for (const auto &cell : body.triangulation.active_cell_iterators())
+      {
+        const double d = cell->center().distance_square(dealii::Point<2>(X, Y));
+        if (d < d2)
+          {
+            d2   = d;
+            best = cell->active_cell_index();
+          }
+      }
+    return stress[best];
+  }
+
+  double
+  Simulation::min_jacobian() const
+  {
+    unsigned int b, c;
+    return impl->continuum.min_jacobian(impl->s, b, c);
+  }
+
+  struct Session::Impl
+  {
+    Impl(int &argc, char **&argv)
+        : mpi(argc, argv, 1)
+    {
+    }
+    dealii::Utilities::MPI::MPI_InitFinalize mpi;
+  };
+
+  Session::Session(int &argc, char **&argv, const unsigned int threads)
+      : impl(std::make_unique<Impl>(argc, argv))
+  {
+    dealii::MultithreadInfo::set_thread_limit(threads);
+  }
+
+  Session::~Session() = default;
+} // namespace fdem

@@ -1,0 +1,183 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_fe.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <fdem/fe/body.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace fdem
+{
+  namespace
+  {
+    double
+    signed_area(const SceneMesh &mesh, const std::vector<unsigned int> &c)
+    {
+      double a = 0;
+      for (unsigned int i = 0; i < c.size(); ++i)
+        {
+          const auto &p = mesh.points[c[i]];
+          const auto &q = mesh.points[c[(i + 1) % c.size()]];
+          a += p[0] * q[1] - q[0] * p[1];
+        }
+      return 0.5 * a;
+    }
+  } // namespace
+
+  Body::Body(const BodyParameters    &parameters,
+             const SceneMesh         &mesh,
+             const SceneMesh::Region &region,
+             const unsigned int       index,
+             const unsigned int       first_node,
+             const std::string       &mesh_file)
+      : parameters(parameters)
+      , index(index)
+      , first_node(first_node)
+  {
+    const std::string where = mesh_file + ": body '" + parameters.name + "'";
+    if (region.cells.empty())
+      throw InputError(where + " has no cells");
+    const unsigned int nv = region.cells[0].size();
+    for (const auto &c : region.cells)
+      if (c.size() != nv)
+        throw InputError(where +
+                         " mixes triangles and quadrilaterals; a body has "
+                         "one kind of cell");
+    simplex       = (nv == 3);
+    discontinuous = (parameters.kind == BodyParameters::Kind::fracturable);
+    if (discontinuous && !simplex)
+      throw InputError(where +
+                       " is fracturable but meshed with quadrilaterals; "
+                       "fracturable bodies need triangles");
+
+    // Orientation: the cells of a region must all turn the same way; flip
+    // them all if they turn clockwise. A cell that turns against the others
+    // (or has no area) is an inverted element.
+    double total = 0;
+    for (const auto &c : region.cells)
+      total += signed_area(mesh, c);
+    const double sign  = total >= 0 ? 1. : -1.;
+    const double small = 1e-12 * std::abs(total) / region.cells.size();
+    for (std::size_t k = 0; k < region.cells.size(); ++k)
+      if (sign * signed_area(mesh, region.cells[k]) <= small)
+        {
+          const auto        &p = mesh.points[region.cells[k][0]];
+          std::ostringstream s;
+          s << where << ": element " << region.element_tags[k]
+            << " (first vertex at " << p[0] << ", " << p[1]
+            << ") is inverted or has no area; expected all cells of a body "
+               "to have the same orientation and a positive area";
+          throw InputError(s.str());
+        }
+
+    // Vertices of this body only.
+    point_vertex.assign(mesh.points.size(),
+                        dealii::numbers::invalid_unsigned_int);
+    std::vector<dealii::Point<2>> vertices;
+    for (const auto &c : region.cells)
+      for (const unsigned int p : c)
+        if (point_vertex[p] == dealii::numbers::invalid_unsigned_int)
+          {
+            point_vertex[p] = vertices.size();
+            vertex_point.push_back(p);
+            vertices.emplace_back(mesh.points[p][0], mesh.points[p][1]);
+          }
+
+    std::vector<dealii::CellData<2>> cells(region.cells.size());
+    for (std::size_t k = 0; k < region.cells.size(); ++k)
+      {
+        std::vector<unsigned int> c = region.cells[k];
+        if (sign < 0)
+          std::reverse(c.begin(), c.end());
+        cells[k].vertices.resize(nv);
+        if (simplex)
+          for (unsigned int v = 0; v < 3; ++v)
+            cells[k].vertices[v] = point_vertex[c[v]];
+        else
+          {
+            // Gmsh numbers quadrilateral vertices around the cell, deal.II
+            // lexicographically.
+            const unsigned int order[4] = {0, 1, 3, 2};
+            for (unsigned int v = 0; v < 4; ++v)
+              cells[k].vertices[v] = point_vertex[c[order[v]]];
+          }
+        // Remember the element tag through the user index.
+        cells[k].manifold_id = dealii::numbers::flat_manifold_id;
+      }
+    // Keep the Gmsh tag of each cell: deal.II keeps the order of cells of a
+    // coarse mesh, which is checked below through the cell centres.
+    std::vector<dealii::Point<2>> centres(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      {
+        for (const unsigned int v : cells[k].vertices)
+          centres[k] += vertices[v];
+        centres[k] /= nv;
+      }
+    if (!simplex)
+      dealii::GridTools::consistently_order_cells(cells);
+    triangulation.create_triangulation(vertices, cells, dealii::SubCellData());
+
+    cell_element_tag.resize(triangulation.n_active_cells());
+    for (const auto &cell : triangulation.active_cell_iterators())
+      {
+        const auto k = cell->active_cell_index();
+        if (cell->center().distance(centres[k]) >
+            1e-9 * (1 + centres[k].norm()))
+          throw InputError(where + ": internal error, cell order changed");
+        cell_element_tag[k] = region.element_tags[k];
+      }
+
+    if (simplex)
+      {
+        const dealii::FE_SimplexP<2> p1(1);
+        if (discontinuous)
+          fe =
+            std::make_unique<dealii::FESystem<2>>(dealii::FE_SimplexDGP<2>(1),
+                                                  2);
+        else
+          fe = std::make_unique<dealii::FESystem<2>>(p1, 2);
+        mapping    = std::make_unique<dealii::MappingFE<2>>(p1);
+        quadrature = std::make_unique<dealii::QGaussSimplex<2>>(1);
+      }
+    else
+      {
+        fe      = std::make_unique<dealii::FESystem<2>>(dealii::FE_Q<2>(1), 2);
+        mapping = std::make_unique<dealii::MappingQ<2>>(1);
+        quadrature = std::make_unique<dealii::QGauss<2>>(2);
+      }
+    dof_handler.reinit(triangulation);
+    dof_handler.distribute_dofs(*fe);
+
+    // Number the nodes: a node is identified by its x DoF.
+    std::vector<unsigned int> node_of_dof(
+      dof_handler.n_dofs(), dealii::numbers::invalid_unsigned_int);
+    std::vector<dealii::types::global_dof_index> dofs(fe->n_dofs_per_cell());
+    cell_nodes.resize(triangulation.n_active_cells());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(dofs);
+        auto &cn = cell_nodes[cell->active_cell_index()];
+        for (unsigned int v = 0; v < nv; ++v)
+          {
+            const auto dx = dofs[fe->component_to_system_index(0, v)];
+            const auto dy = dofs[fe->component_to_system_index(1, v)];
+            if (node_of_dof[dx] == dealii::numbers::invalid_unsigned_int)
+              {
+                node_of_dof[dx] = node_dof_x.size();
+                node_dof_x.push_back(dx);
+                node_dof_y.push_back(dy);
+                node_vertex.push_back(cell->vertex_index(v));
+              }
+            cn.push_back(node_of_dof[dx]);
+          }
+      }
+    n_nodes = node_dof_x.size();
+  }
+} // namespace fdem

@@ -1,0 +1,383 @@
+#include <deal.II/fe/fe_values.h>
+
+#include <fdem/fe/body.h>
+#include <fdem/fe/continuum_forces.h>
+
+#include <cmath>
+#include <limits>
+
+namespace fdem
+{
+  namespace
+  {
+    // First Piola-Kirchhoff stress of the neo-Hookean law, plus, when eta is
+    // non-zero, the viscous part J (2 eta D) F^-T. F = [a b; c d], Fd its
+    // rate. Returns J; writes P and the viscous power per unit reference
+    // area.
+    template <bool viscous>
+    inline double
+    piola(const double a,
+          const double b,
+          const double c,
+          const double d,
+          const double ad,
+          const double bd,
+          const double cd,
+          const double dd,
+          const double mu,
+          const double lambda,
+          const double eta,
+          double      *P,
+          double      &power)
+    {
+      const double J  = a * d - b * c;
+      const double iJ = 1. / J;
+      // F^-T = iJ [d -c; -b a]
+      const double s = (lambda * std::log(J) - mu) * iJ;
+      P[0]           = mu * a + s * d;
+      P[1]           = mu * b - s * c;
+      P[2]           = mu * c - s * b;
+      P[3]           = mu * d + s * a;
+      if constexpr (viscous)
+        {
+          // L = Fd F^-1, F^-1 = iJ [d -b; -c a]
+          const double L00 = iJ * (ad * d - bd * c);
+          const double L01 = iJ * (-ad * b + bd * a);
+          const double L10 = iJ * (cd * d - dd * c);
+          const double L11 = iJ * (-cd * b + dd * a);
+          const double D00 = L00, D11 = L11, D01 = 0.5 * (L01 + L10);
+          // sigma_v = 2 eta D; P_v = J sigma_v F^-T = 2 eta D [d -c; -b a]
+          const double e2 = 2 * eta;
+          P[0] += e2 * (D00 * d - D01 * b);
+          P[1] += e2 * (-D00 * c + D01 * a);
+          P[2] += e2 * (D01 * d - D11 * b);
+          P[3] += e2 * (-D01 * c + D11 * a);
+          power = J * e2 * (D00 * D00 + D11 * D11 + 2 * D01 * D01);
+        }
+      return J;
+    }
+
+    inline double
+    strain_energy_density(const double a,
+                          const double b,
+                          const double c,
+                          const double d,
+                          const double mu,
+                          const double lambda)
+    {
+      const double J  = a * d - b * c;
+      const double lj = std::log(J);
+      return 0.5 * mu * (a * a + b * b + c * c + d * d - 2) - mu * lj +
+             0.5 * lambda * lj * lj;
+    }
+
+    template <bool viscous>
+    double
+    triangle_forces(const ContinuumForces::Block &blk, NodalState &s)
+    {
+      const unsigned int  n  = blk.n_cells();
+      const unsigned int *nd = blk.nodes.data();
+      const double       *g  = blk.grad.data();
+      const double       *w  = blk.JxW.data();
+      const double       *x  = s.x.data();
+      const double       *y  = s.y.data();
+      const double       *vx = s.vx.data();
+      const double       *vy = s.vy.data();
+      double             *fx = s.fx.data();
+      double             *fy = s.fy.data();
+      const double        mu = blk.mu, lambda = blk.lambda, eta = blk.eta;
+      double              dissipation_rate = 0;
+      for (unsigned int e = 0; e < n; ++e)
+        {
+          const unsigned int n0 = nd[3 * e], n1 = nd[3 * e + 1],
+                             n2 = nd[3 * e + 2];
+          const double g1x = g[4 * e], g1y = g[4 * e + 1], g2x = g[4 * e + 2],
+                       g2y = g[4 * e + 3];
+          const double dx1 = x[n1] - x[n0], dx2 = x[n2] - x[n0];
+          const double dy1 = y[n1] - y[n0], dy2 = y[n2] - y[n0];
+          const double a = dx1 * g1x + dx2 * g2x, b = dx1 * g1y + dx2 * g2y;
+          const double c = dy1 * g1x + dy2 * g2x, d = dy1 * g1y + dy2 * g2y;
+          double       ad = 0, bd = 0, cd = 0, dd = 0, power = 0;
+          if constexpr (viscous)
+            {
+              const double u1 = vx[n1] - vx[n0], u2 = vx[n2] - vx[n0];
+              const double v1 = vy[n1] - vy[n0], v2 = vy[n2] - vy[n0];
+              ad = u1 * g1x + u2 * g2x;
+              bd = u1 * g1y + u2 * g2y;
+              cd = v1 * g1x + v2 * g2x;
+              dd = v1 * g1y + v2 * g2y;
+            }
+          double P[4];
+          piola<viscous>(a, b, c, d, ad, bd, cd, dd, mu, lambda, eta, P, power);
+          const double A   = w[e];
+          const double f1x = A * (P[0] * g1x + P[1] * g1y);
+          const double f1y = A * (P[2] * g1x + P[3] * g1y);
+          const double f2x = A * (P[0] * g2x + P[1] * g2y);
+          const double f2y = A * (P[2] * g2x + P[3] * g2y);
+          fx[n1] -= f1x;
+          fy[n1] -= f1y;
+          fx[n2] -= f2x;
+          fy[n2] -= f2y;
+          fx[n0] += f1x + f2x;
+          fy[n0] += f1y + f2y;
+          if constexpr (viscous)
+            dissipation_rate += A * power;
+        }
+      return dissipation_rate;
+    }
+
+    template <bool viscous>
+    double
+    general_forces(const ContinuumForces::Block &blk, NodalState &s)
+    {
+      const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
+      double             dissipation_rate = 0;
+      for (unsigned int e = 0; e < blk.n_cells(); ++e)
+        {
+          const unsigned int *nd = &blk.nodes[nn * e];
+          for (unsigned int q = 0; q < nq; ++q)
+            {
+              const double *g = &blk.grad[2 * nn * (nq * e + q)];
+              double a = 0, b = 0, c = 0, d = 0, ad = 0, bd = 0, cd = 0, dd = 0;
+              for (unsigned int k = 0; k < nn; ++k)
+                {
+                  a += s.x[nd[k]] * g[2 * k];
+                  b += s.x[nd[k]] * g[2 * k + 1];
+                  c += s.y[nd[k]] * g[2 * k];
+                  d += s.y[nd[k]] * g[2 * k + 1];
+                  if constexpr (viscous)
+                    {
+                      ad += s.vx[nd[k]] * g[2 * k];
+                      bd += s.vx[nd[k]] * g[2 * k + 1];
+                      cd += s.vy[nd[k]] * g[2 * k];
+                      dd += s.vy[nd[k]] * g[2 * k + 1];
+                    }
+                }
+              double P[4], power = 0;
+              piola<viscous>(a,
+                             b,
+                             c,
+                             d,
+                             ad,
+                             bd,
+                             cd,
+                             dd,
+                             blk.mu,
+                             blk.lambda,
+                             blk.eta,
+                             P,
+                             power);
+              const double A = blk.JxW[nq * e + q];
+              for (unsigned int k = 0; k < nn; ++k)
+                {
+                  s.fx[nd[k]] -= A * (P[0] * g[2 * k] + P[1] * g[2 * k + 1]);
+                  s.fy[nd[k]] -= A * (P[2] * g[2 * k] + P[3] * g[2 * k + 1]);
+                }
+              if constexpr (viscous)
+                dissipation_rate += A * power;
+            }
+        }
+      return dissipation_rate;
+    }
+
+    // Deformation gradient of cell e at point q of a block.
+    inline void
+    deformation_gradient(const ContinuumForces::Block &blk,
+                         const NodalState             &s,
+                         const unsigned int            e,
+                         const unsigned int            q,
+                         double                       *F)
+    {
+      F[0] = F[1] = F[2] = F[3] = 0;
+      const unsigned int *nd    = &blk.nodes[blk.nodes_per_cell * e];
+      if (blk.n_q == 1 && blk.nodes_per_cell == 3)
+        {
+          const double *g   = &blk.grad[4 * e];
+          const double  dx1 = s.x[nd[1]] - s.x[nd[0]],
+                       dx2  = s.x[nd[2]] - s.x[nd[0]];
+          const double dy1  = s.y[nd[1]] - s.y[nd[0]],
+                       dy2  = s.y[nd[2]] - s.y[nd[0]];
+          F[0]              = dx1 * g[0] + dx2 * g[2];
+          F[1]              = dx1 * g[1] + dx2 * g[3];
+          F[2]              = dy1 * g[0] + dy2 * g[2];
+          F[3]              = dy1 * g[1] + dy2 * g[3];
+          return;
+        }
+      const unsigned int nn = blk.nodes_per_cell;
+      const double      *g  = &blk.grad[2 * nn * (blk.n_q * e + q)];
+      for (unsigned int k = 0; k < nn; ++k)
+        {
+          F[0] += s.x[nd[k]] * g[2 * k];
+          F[1] += s.x[nd[k]] * g[2 * k + 1];
+          F[2] += s.y[nd[k]] * g[2 * k];
+          F[3] += s.y[nd[k]] * g[2 * k + 1];
+        }
+    }
+  } // namespace
+
+  void
+  ContinuumForces::add_body(const Body &body, std::vector<double> &lumped_mass)
+  {
+    const auto &mat = body.parameters.material;
+    Block       blk;
+    blk.body           = body.index;
+    blk.nodes_per_cell = body.simplex ? 3 : 4;
+    blk.n_q            = body.quadrature->size();
+    blk.mu             = mat.lame_mu();
+    blk.lambda         = mat.lame_lambda();
+    blk.eta            = mat.viscosity;
+    max_eta_over_mu    = std::max(max_eta_over_mu, blk.eta / blk.mu);
+
+    dealii::FEValues<2> fe_values(*body.mapping,
+                                  *body.fe,
+                                  *body.quadrature,
+                                  dealii::update_gradients |
+                                    dealii::update_values |
+                                    dealii::update_JxW_values);
+    const auto         &fe = *body.fe;
+    for (const auto &cell : body.dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        const auto &cn = body.cell_nodes[cell->active_cell_index()];
+        for (const unsigned int n : cn)
+          blk.nodes.push_back(body.first_node + n);
+        for (unsigned int q = 0; q < blk.n_q; ++q)
+          {
+            blk.JxW.push_back(fe_values.JxW(q));
+            for (unsigned int k = 0; k < blk.nodes_per_cell; ++k)
+              {
+                const unsigned int i = fe.component_to_system_index(0, k);
+                const auto grad      = fe_values.shape_grad_component(i, q, 0);
+                if (blk.n_q > 1 || blk.nodes_per_cell != 3 || k > 0)
+                  {
+                    blk.grad.push_back(grad[0]);
+                    blk.grad.push_back(grad[1]);
+                  }
+                // Row-sum lumping: m_k = int rho N_k.
+                lumped_mass[body.first_node + cn[k]] +=
+                  mat.density * fe_values.shape_value_component(i, q, 0) *
+                  fe_values.JxW(q);
+              }
+          }
+      }
+    blocks_.push_back(std::move(blk));
+  }
+
+  void
+  ContinuumForces::add_forces(NodalState &s, const double dt)
+  {
+    double rate = 0;
+    for (const auto &blk : blocks_)
+      {
+        const bool tri = blk.n_q == 1 && blk.nodes_per_cell == 3;
+        if (blk.eta > 0)
+          rate +=
+            tri ? triangle_forces<true>(blk, s) : general_forces<true>(blk, s);
+        else
+          tri ? triangle_forces<false>(blk, s) : general_forces<false>(blk, s);
+      }
+    viscous_dissipation += rate * dt;
+  }
+
+  void
+  ContinuumForces::energy(const NodalState        &s,
+                          std::vector<EnergyTerm> &terms) const
+  {
+    double W = 0;
+    for (const auto &blk : blocks_)
+      for (unsigned int e = 0; e < blk.n_cells(); ++e)
+        for (unsigned int q = 0; q < blk.n_q; ++q)
+          {
+            double F[4];
+            deformation_gradient(blk, s, e, q, F);
+            W +=
+              blk.JxW[blk.n_q * e + q] *
+              strain_energy_density(F[0], F[1], F[2], F[3], blk.mu, blk.lambda);
+          }
+    terms.push_back({"elastic", W, EnergyTerm::stored});
+    terms.push_back({"viscous", viscous_dissipation, EnergyTerm::dissipated});
+  }
+
+  double
+  ContinuumForces::damping_ratio_at(const double omega) const
+  {
+    // Viscous stress 2 eta D against the elastic 2 mu eps: a stiffness
+    // proportional damping with beta <= eta/mu, ratio beta omega / 2.
+    return 0.5 * max_eta_over_mu * omega;
+  }
+
+  std::vector<std::array<double, 4>>
+  ContinuumForces::cell_stress(const NodalState &s, const unsigned int b) const
+  {
+    std::vector<std::array<double, 4>> out;
+    for (const auto &blk : blocks_)
+      {
+        if (blk.body != b)
+          continue;
+        out.resize(blk.n_cells());
+        for (unsigned int e = 0; e < blk.n_cells(); ++e)
+          {
+            std::array<double, 4> sig = {{0, 0, 0, 0}};
+            for (unsigned int q = 0; q < blk.n_q; ++q)
+              {
+                double F[4], P[4], power;
+                deformation_gradient(blk, s, e, q, F);
+                const double J = piola<false>(F[0],
+                                              F[1],
+                                              F[2],
+                                              F[3],
+                                              0,
+                                              0,
+                                              0,
+                                              0,
+                                              blk.mu,
+                                              blk.lambda,
+                                              0,
+                                              P,
+                                              power);
+                // sigma = P F^T / J; sigma_zz = lambda ln J / J.
+                sig[0] += (P[0] * F[0] + P[1] * F[1]) / J;
+                sig[1] += (P[2] * F[2] + P[3] * F[3]) / J;
+                sig[2] += (P[0] * F[2] + P[1] * F[3]) / J;
+                sig[3] += blk.lambda * std::log(J) / J;
+              }
+            for (auto &v : sig)
+              v /= blk.n_q;
+            out[e] = sig;
+          }
+      }
+    return out;
+  }
+
+  double
+  ContinuumForces::min_jacobian(const NodalState &s,
+                                unsigned int     &block,
+                                unsigned int     &cell) const
+  {
+    double jmin = std::numeric_limits<double>::max();
+    for (unsigned int b = 0; b < blocks_.size(); ++b)
+      for (unsigned int e = 0; e < blocks_[b].n_cells(); ++e)
+        for (unsigned int q = 0; q < blocks_[b].n_q; ++q)
+          {
+            double F[4];
+            deformation_gradient(blocks_[b], s, e, q, F);
+            const double J = F[0] * F[3] - F[1] * F[2];
+            if (J < jmin)
+              {
+                jmin  = J;
+                block = b;
+                cell  = e;
+              }
+          }
+    return jmin;
+  }
+
+  unsigned int
+  ContinuumForces::n_cells() const
+  {
+    unsigned int n = 0;
+    for (const auto &blk : blocks_)
+      n += blk.n_cells();
+    return n;
+  }
+} // namespace fdem

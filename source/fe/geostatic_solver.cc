@@ -1,0 +1,186 @@
+#include <deal.II/base/index_set.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <fdem/boundary/kinematic_constraints.h>
+#include <fdem/fe/body.h>
+#include <fdem/fe/geostatic_solver.h>
+
+#include <cmath>
+
+namespace fdem
+{
+  using namespace dealii;
+
+  GeostaticResult
+  solve_geostatic(const Body                              &body,
+                  NodalState                              &s,
+                  const KinematicConstraints              &constraints,
+                  const std::function<void(NodalState &)> &compute_forces,
+                  const double                             tolerance)
+  {
+    GeostaticResult result;
+    const auto     &dh = body.dof_handler;
+    const auto      n  = dh.n_dofs();
+
+    // Boundary constraints on the displacement increments.
+    AffineConstraints<double> cm;
+    unsigned int              n_held = 0;
+    for (const auto &e : constraints.entries())
+      {
+        if (e.node < body.first_node ||
+            e.node >= body.first_node + body.n_nodes)
+          continue;
+        const unsigned int k  = e.node - body.first_node;
+        const auto         dx = body.node_dof_x[k], dy = body.node_dof_y[k];
+        ++n_held;
+        if (e.kind == 0)
+          {
+            cm.add_line(dx);
+            cm.add_line(dy);
+          }
+        else if (e.kind == 1)
+          {
+            if (std::abs(e.nx) >= std::abs(e.ny))
+              {
+                cm.add_line(dx);
+                cm.add_entry(dx, dy, -e.ny / e.nx);
+              }
+            else
+              {
+                cm.add_line(dy);
+                cm.add_entry(dy, dx, -e.nx / e.ny);
+              }
+          }
+        else
+          {
+            if (e.fx >= 0)
+              cm.add_line(dx);
+            if (e.fy >= 0)
+              cm.add_line(dy);
+          }
+      }
+    cm.close();
+    if (n_held == 0)
+      return result; // a free body has no static solution
+
+    // Small-strain stiffness at the reference configuration.
+    DynamicSparsityPattern dsp(n);
+    DoFTools::make_sparsity_pattern(dh, dsp, cm, false);
+    TrilinosWrappers::SparseMatrix K;
+    K.reinit(dsp);
+    const auto        &mat = body.parameters.material;
+    const double       mu = mat.lame_mu(), lambda = mat.lame_lambda();
+    FEValues<2>        fe_values(*body.mapping,
+                          *body.fe,
+                          *body.quadrature,
+                          update_gradients | update_JxW_values);
+    const unsigned int dpc = body.fe->n_dofs_per_cell();
+    FullMatrix<double> cell_matrix(dpc, dpc);
+    std::vector<types::global_dof_index> local(dpc);
+    const FEValuesExtractors::Vector     u(0);
+    for (const auto &cell : dh.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell_matrix = 0;
+        for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+          for (unsigned int i = 0; i < dpc; ++i)
+            {
+              const auto   ei = fe_values[u].symmetric_gradient(i, q);
+              const double di = fe_values[u].divergence(i, q);
+              for (unsigned int j = 0; j < dpc; ++j)
+                cell_matrix(i, j) +=
+                  (2 * mu * (ei * fe_values[u].symmetric_gradient(j, q)) +
+                   lambda * di * fe_values[u].divergence(j, q)) *
+                  fe_values.JxW(q);
+            }
+        cell->get_dof_indices(local);
+        cm.distribute_local_to_global(cell_matrix, local, K);
+      }
+    K.compress(VectorOperation::add);
+
+    TrilinosWrappers::PreconditionAMG                 amg;
+    TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic              = true;
+    data.higher_order_elements = false;
+    data.smoother_sweeps       = 2;
+    data.aggregation_threshold = 0.02;
+    std::vector<std::vector<bool>> modes;
+    DoFTools::extract_constant_modes(dh, ComponentMask(), modes);
+    data.constant_modes = modes;
+    amg.initialize(K, data);
+
+    // The weight of the body, to measure the residual against.
+    std::vector<double> zero_vx(s.n_nodes(), 0.);
+    double              weight = 0;
+    {
+      const auto vx0 = s.vx, vy0 = s.vy;
+      s.vx = zero_vx;
+      s.vy = zero_vx;
+      compute_forces(s);
+      // At the reference configuration the internal forces vanish for
+      // an unstressed body, so this is the external load.
+      for (unsigned int k = 0; k < body.n_nodes; ++k)
+        weight +=
+          std::hypot(s.fx[body.first_node + k], s.fy[body.first_node + k]);
+      s.vx = vx0;
+      s.vy = vy0;
+    }
+    if (weight == 0)
+      return result;
+
+    const IndexSet                all = complete_index_set(n);
+    TrilinosWrappers::MPI::Vector rhs(all, MPI_COMM_WORLD),
+      sol(all, MPI_COMM_WORLD);
+    Vector<double> r(n);
+    std::fill(s.vx.begin(), s.vx.end(), 0.);
+    std::fill(s.vy.begin(), s.vy.end(), 0.);
+    for (unsigned int it = 0; it < 20; ++it)
+      {
+        compute_forces(s);
+        std::vector<double> rx(s.fx), ry(s.fy);
+        constraints.zero_constrained(rx, ry);
+        double res = 0;
+        for (unsigned int k = 0; k < body.n_nodes; ++k)
+          {
+            const unsigned int g  = body.first_node + k;
+            r[body.node_dof_x[k]] = s.fx[g];
+            r[body.node_dof_y[k]] = s.fy[g];
+            res += std::hypot(rx[g], ry[g]);
+          }
+        result.residual = res / weight;
+        if (result.residual < tolerance)
+          {
+            result.solved = true;
+            break;
+          }
+        cm.condense(r);
+        for (types::global_dof_index i = 0; i < n; ++i)
+          rhs[i] = r[i];
+        rhs.compress(VectorOperation::insert);
+        sol = 0;
+        SolverControl control(5000, 1e-10 * rhs.l2_norm());
+        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+        cg.solve(K, sol, rhs, amg);
+        cm.distribute(sol);
+        result.linear_iterations += control.last_step();
+        ++result.newton_iterations;
+        for (unsigned int k = 0; k < body.n_nodes; ++k)
+          {
+            const unsigned int g = body.first_node + k;
+            s.x[g] += sol[body.node_dof_x[k]];
+            s.y[g] += sol[body.node_dof_y[k]];
+          }
+      }
+    return result;
+  }
+} // namespace fdem

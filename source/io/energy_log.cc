@@ -1,0 +1,42 @@
+#include <fdem/io/energy_log.h>
+#include <fdem/scene/parameters.h>
+
+#include <cstdio>
+
+namespace fdem
+{
+  EnergyLog::EnergyLog(const std::string &file)
+      : out(file)
+  {
+    if (!out)
+      throw InputError(file + ": cannot write the energy CSV");
+  }
+
+  void
+  EnergyLog::write(const double                   time,
+                   const unsigned long            step,
+                   const double                   kinetic,
+                   const std::vector<EnergyTerm> &terms,
+                   const double                   balance_error)
+  {
+    if (!header_written)
+      {
+        out << "time,step,kinetic";
+        for (const auto &t : terms)
+          out << "," << t.name;
+        out << ",balance_error\n";
+        header_written = true;
+      }
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.9g,%lu,%.9g", time, step, kinetic);
+    std::string row = buf;
+    for (const auto &t : terms)
+      {
+        std::snprintf(buf, sizeof(buf), ",%.9g", t.value);
+        row += buf;
+      }
+    std::snprintf(buf, sizeof(buf), ",%.3e\n", balance_error);
+    row += buf;
+    out << row << std::flush;
+  }
+} // namespace fdem

@@ -1,0 +1,123 @@
+// fdem: run a scene from its parameter file.
+//   fdem scene.prm              run the scene
+//   fdem --print-parameters     list every entry with its unit and help
+//   fdem --threads N scene.prm  use N threads (default 1, or FDEM_THREADS)
+#include <fdem/core/simulation.h>
+#include <fdem/scene/parameters.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace
+{
+  void
+  usage()
+  {
+    std::cerr << "usage: fdem [--threads N] scene.prm\n"
+                 "       fdem --print-parameters\n";
+  }
+
+  // The deterministic scalars of a run, for the test suite.
+  void
+  write_test_output(const std::string      &file,
+                    fdem::Simulation       &sim,
+                    const fdem::RunSummary &r)
+  {
+    std::ofstream out(file);
+    out << "bodies " << sim.n_bodies() << "\n"
+        << "cells " << sim.n_cells() << "\n"
+        << "nodes " << r.n_nodes << "\n"
+        << "interfaces " << sim.n_interfaces() << "\n";
+    double m = 0, mb = 0;
+    for (unsigned int b = 0; b < sim.n_bodies(); ++b)
+      {
+        m += sim.lumped_mass(b);
+        mb += sim.body_mass(b);
+      }
+    out << "lumped mass equals body mass: "
+        << (std::abs(m - mb) <= 1e-12 * mb ? "yes" : "no") << "\n"
+        << "end time reached: "
+        << (r.time >= sim.parameters().time.end_time * (1 - 1e-9) ? "yes" :
+                                                                    "no")
+        << "\n"
+        << "energy balance within 1 %: "
+        << (r.energy_error < 0.01 ? "yes" : "no") << "\n";
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  unsigned int threads = 1;
+  if (const char *env = std::getenv("FDEM_THREADS"))
+    threads = std::max(1, std::atoi(env));
+  std::string scene;
+  bool        print = false;
+  for (int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      if (a == "--print-parameters")
+        print = true;
+      else if (a == "--threads" && i + 1 < argc)
+        threads = std::max(1, std::atoi(argv[++i]));
+      else if (a == "--help" || a == "-h")
+        {
+          usage();
+          return 0;
+        }
+      else if (!a.empty() && a[0] == '-')
+        {
+          std::cerr << "fdem: unknown option '" << a << "'\n";
+          usage();
+          return 1;
+        }
+      else
+        scene = a;
+    }
+  fdem::Session session(argc, argv, threads);
+  if (print)
+    {
+      fdem::Parameters::print_all(std::cout);
+      return 0;
+    }
+  if (scene.empty())
+    {
+      usage();
+      return 1;
+    }
+  try
+    {
+      const auto       prm = fdem::Parameters::from_file(scene);
+      fdem::Simulation sim(prm);
+      sim.initialize();
+      std::cout << "fdem: scene '" << prm.scene.name << "': " << sim.n_bodies()
+                << " bodies, " << sim.n_cells() << " cells, "
+                << sim.state().n_nodes() << " nodes, " << sim.n_interfaces()
+                << " cohesive interfaces\n"
+                << "fdem: time step " << sim.time_step() << " s (stable limit "
+                << sim.stable_time_step() << " s), end time "
+                << prm.time.end_time << " s\n";
+      const auto r = sim.run();
+      std::cout << "fdem: done: " << r.steps << " steps to t = " << r.time
+                << " s in " << r.wall_seconds << " s wall ("
+                << r.ns_per_cell_step << " ns per cell-step); energy balance "
+                << "error " << 100 * r.energy_error << " %\n"
+                << "fdem: output in " << prm.scene.output_directory << "/"
+                << prm.scene.name << "/ (solution.pvd, energy.csv)\n";
+      if (!prm.output.test_output.empty())
+        write_test_output(prm.output.test_output, sim, r);
+    }
+  catch (const fdem::InputError &e)
+    {
+      std::cerr << "fdem: error: " << e.what() << "\n";
+      return 1;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "fdem: failed: " << e.what() << "\n";
+      return 2;
+    }
+  return 0;
+}

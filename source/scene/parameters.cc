@@ -1,0 +1,528 @@
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <fdem/scene/parameters.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace fdem
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    std::array<double, 2>
+    get_pair(ParameterHandler &prm, const std::string &entry)
+    {
+      const auto v = dealii::Utilities::string_to_double(
+        dealii::Utilities::split_string_list(prm.get(entry)));
+      return {{v[0], v[1]}};
+    }
+
+    std::vector<std::string>
+    get_names(ParameterHandler &prm, const std::string &entry)
+    {
+      std::vector<std::string> names;
+      for (const auto &n :
+           dealii::Utilities::split_string_list(prm.get(entry), ','))
+        if (!n.empty())
+          names.push_back(n);
+      return names;
+    }
+
+    const dealii::Patterns::List two_doubles(Double(), 2, 2);
+  } // namespace
+
+  void
+  SceneParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Scene");
+    prm.declare_entry("Name",
+                      "scene",
+                      dealii::Patterns::Anything(),
+                      "Name of the scene; output goes to "
+                      "<Output directory>/<Name>/.");
+    prm.declare_entry("Mesh file",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "Gmsh mesh (.msh) or geometry (.geo, meshed in 2D "
+                      "through the Gmsh API), relative to the scene file. "
+                      "Physical surfaces name the bodies, physical lines the "
+                      "boundaries.");
+    prm.declare_entry("Output directory",
+                      "output",
+                      dealii::Patterns::Anything(),
+                      "Folder (relative to the working directory) under "
+                      "which the scene's output folder is made.");
+    prm.declare_entry("Gravity",
+                      "0, -9.81",
+                      two_doubles,
+                      "Gravitational acceleration gx, gy [m/s^2].");
+    prm.leave_subsection();
+  }
+
+  void
+  SceneParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Scene");
+    name             = prm.get("Name");
+    mesh_file        = prm.get("Mesh file");
+    output_directory = prm.get("Output directory");
+    gravity          = get_pair(prm, "Gravity");
+    prm.leave_subsection();
+    if (mesh_file.empty())
+      throw InputError("entry 'Scene/Mesh file' is empty: expected the name "
+                       "of a Gmsh .geo or .msh file");
+  }
+
+  void
+  TimeParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time");
+    prm.declare_entry("End time",
+                      "1",
+                      Double(0),
+                      "Simulated time at which the run stops [s].");
+    prm.declare_entry("Time step",
+                      "0",
+                      Double(0),
+                      "Time step [s]; 0 chooses the safety factor times the "
+                      "stable limit. A step above the stable limit is "
+                      "refused.");
+    prm.declare_entry("Safety factor",
+                      "0.5",
+                      Double(1e-6, 1),
+                      "Automatic step as a fraction of the stable limit [-].");
+    prm.declare_entry("Maximum number of steps",
+                      "1000000000",
+                      Integer(1),
+                      "The run stops after this many steps [-].");
+    prm.leave_subsection();
+  }
+
+  void
+  TimeParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time");
+    end_time      = prm.get_double("End time");
+    time_step     = prm.get_double("Time step");
+    safety_factor = prm.get_double("Safety factor");
+    max_steps     = prm.get_integer("Maximum number of steps");
+    prm.leave_subsection();
+  }
+
+  double
+  MaterialParameters::lame_lambda() const
+  {
+    return youngs_modulus * poisson_ratio /
+           ((1 + poisson_ratio) * (1 - 2 * poisson_ratio));
+  }
+
+  double
+  MaterialParameters::lame_mu() const
+  {
+    return youngs_modulus / (2 * (1 + poisson_ratio));
+  }
+
+  double
+  MaterialParameters::p_wave_speed() const
+  {
+    return std::sqrt((lame_lambda() + 2 * lame_mu()) / density);
+  }
+
+  double
+  MaterialParameters::s_wave_speed() const
+  {
+    return std::sqrt(lame_mu() / density);
+  }
+
+  void
+  BodyParameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Kind",
+                      "elastic",
+                      Selection("elastic|fracturable"),
+                      "elastic: shared nodes (triangles or quads), cannot "
+                      "break; fracturable: every triangle has its own nodes "
+                      "and every interior edge is a cohesive interface.");
+    prm.declare_entry("Density", "2700", Double(0), "Mass density [kg/m^3].");
+    prm.declare_entry("Young modulus",
+                      "1e9",
+                      Double(0),
+                      "Young's modulus E [Pa].");
+    prm.declare_entry("Poisson ratio",
+                      "0.25",
+                      Double(-0.999, 0.4999),
+                      "Poisson's ratio nu [-], plane strain.");
+    prm.declare_entry("Viscosity",
+                      "0",
+                      Double(0),
+                      "Viscous damping on the rate of deformation: viscous "
+                      "Cauchy stress 2 eta D [Pa s].");
+    prm.declare_entry("Gravity factor",
+                      "1",
+                      Double(0, 1),
+                      "Gravity acting on this body, as a fraction of the "
+                      "scene's gravity [-].");
+    prm.declare_entry("Bond penalty factor",
+                      "50",
+                      Double(1),
+                      "Fracturable bodies: penalty of the intact interfaces "
+                      "as a multiple of E/h, h the size of the two elements "
+                      "[-]. Larger is closer to the continuum and needs a "
+                      "smaller step.");
+    prm.declare_entry("Initial velocity",
+                      "0, 0",
+                      two_doubles,
+                      "Initial velocity vx, vy of the whole body [m/s].");
+  }
+
+  void
+  BodyParameters::parse(ParameterHandler &prm, const std::string &body_name)
+  {
+    name = body_name;
+    kind = prm.get("Kind") == "fracturable" ? Kind::fracturable : Kind::elastic;
+    material.density        = prm.get_double("Density");
+    material.youngs_modulus = prm.get_double("Young modulus");
+    material.poisson_ratio  = prm.get_double("Poisson ratio");
+    material.viscosity      = prm.get_double("Viscosity");
+    gravity_factor          = prm.get_double("Gravity factor");
+    bond_penalty_factor     = prm.get_double("Bond penalty factor");
+    initial_velocity        = get_pair(prm, "Initial velocity");
+    const std::string where = "subsection 'Body " + body_name + "': ";
+    if (!(material.density > 0))
+      throw InputError(where + "'Density' must be > 0 kg/m^3, got " +
+                       prm.get("Density"));
+    if (!(material.youngs_modulus > 0))
+      throw InputError(where + "'Young modulus' must be > 0 Pa, got " +
+                       prm.get("Young modulus"));
+  }
+
+  void
+  BoundaryParameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Type",
+                      "free",
+                      Selection("free|fixed|roller|velocity"),
+                      "free: no condition; fixed: both displacement "
+                      "components held; roller: the normal component held; "
+                      "velocity: the components chosen below follow the "
+                      "given velocity.");
+    prm.declare_entry("Velocity x",
+                      "0",
+                      dealii::Patterns::Anything(),
+                      "Type velocity: vx as an expression of t, x, y "
+                      "(muparser syntax, constants pi) [m/s].");
+    prm.declare_entry("Velocity y",
+                      "0",
+                      dealii::Patterns::Anything(),
+                      "Type velocity: vy as an expression of t, x, y [m/s].");
+    prm.declare_entry("Constrain x",
+                      "true",
+                      Bool(),
+                      "Type velocity: whether vx is prescribed.");
+    prm.declare_entry("Constrain y",
+                      "true",
+                      Bool(),
+                      "Type velocity: whether vy is prescribed.");
+  }
+
+  void
+  BoundaryParameters::parse(ParameterHandler  &prm,
+                            const std::string &boundary_name)
+  {
+    name                = boundary_name;
+    const std::string t = prm.get("Type");
+    type                = t == "fixed"    ? Type::fixed :
+                          t == "roller"   ? Type::roller :
+                          t == "velocity" ? Type::velocity :
+                                            Type::free;
+    velocity_x          = prm.get("Velocity x");
+    velocity_y          = prm.get("Velocity y");
+    constrain_x         = prm.get_bool("Constrain x");
+    constrain_y         = prm.get_bool("Constrain y");
+  }
+
+  void
+  InitialStateParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Initial state");
+    prm.declare_entry("Static solve",
+                      "true",
+                      Bool(),
+                      "Start elastic bodies from the static equilibrium "
+                      "under gravity (implicit solve, AMG-preconditioned "
+                      "CG, Newton on the finite-strain residual).");
+    prm.declare_entry("Dynamic relaxation",
+                      "false",
+                      Bool(),
+                      "Then settle all bodies by damped dynamic relaxation "
+                      "(local non-viscous damping) before time zero.");
+    prm.declare_entry("Relaxation damping",
+                      "0.8",
+                      Double(0, 0.99),
+                      "Local damping coefficient of dynamic relaxation [-].");
+    prm.declare_entry("Relaxation tolerance",
+                      "1e-5",
+                      Double(0),
+                      "Relaxation stops when the largest unbalanced nodal "
+                      "force is below this fraction of the largest nodal "
+                      "weight [-].");
+    prm.declare_entry("Maximum relaxation steps",
+                      "200000",
+                      Integer(0),
+                      "Upper bound on relaxation steps [-].");
+    prm.declare_entry(
+      "Solver tolerance",
+      "1e-8",
+      Double(0),
+      "Newton iterations of the static solve stop when the unbalanced "
+      "nodal forces sum to this fraction of the body's weight [-].");
+    prm.leave_subsection();
+  }
+
+  void
+  InitialStateParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Initial state");
+    static_solve         = prm.get_bool("Static solve");
+    dynamic_relaxation   = prm.get_bool("Dynamic relaxation");
+    relaxation_damping   = prm.get_double("Relaxation damping");
+    relaxation_tolerance = prm.get_double("Relaxation tolerance");
+    max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
+    solver_tolerance     = prm.get_double("Solver tolerance");
+    prm.leave_subsection();
+  }
+
+  void
+  OutputParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Write VTU",
+                      "true",
+                      Bool(),
+                      "Write VTU/PVTU/PVD snapshots for ParaView.");
+    prm.declare_entry("VTU interval",
+                      "0.1",
+                      Double(0),
+                      "Simulated time between snapshots [s]; 0 writes only "
+                      "the first and the last.");
+    prm.declare_entry("CSV interval",
+                      "0.01",
+                      Double(0),
+                      "Simulated time between rows of the energy CSV [s]; "
+                      "0 writes every step.");
+    prm.declare_entry("Progress",
+                      "true",
+                      Bool(),
+                      "Print a progress line (simulated time, steps/s, ETA).");
+    prm.declare_entry("Test output",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "If not empty, the run writes deterministic summary "
+                      "scalars (no timings) to this file, for the test "
+                      "suite.");
+    prm.leave_subsection();
+  }
+
+  void
+  OutputParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    write_vtu    = prm.get_bool("Write VTU");
+    vtu_interval = prm.get_double("VTU interval");
+    csv_interval = prm.get_double("CSV interval");
+    progress     = prm.get_bool("Progress");
+    test_output  = prm.get("Test output");
+    prm.leave_subsection();
+  }
+
+  namespace
+  {
+    void
+    declare_lists(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Bodies");
+      prm.declare_entry("Names",
+                        "",
+                        dealii::Patterns::Anything(),
+                        "Comma-separated names of the bodies: Gmsh physical "
+                        "surfaces. Each has a subsection 'Body <name>'.");
+      prm.leave_subsection();
+      prm.enter_subsection("Boundaries");
+      prm.declare_entry("Names",
+                        "",
+                        dealii::Patterns::Anything(),
+                        "Comma-separated names of boundaries with a "
+                        "condition: Gmsh physical lines. Each has a "
+                        "subsection 'Boundary <name>'.");
+      prm.leave_subsection();
+    }
+
+    void
+    declare_all(ParameterHandler               &prm,
+                const std::vector<std::string> &bodies,
+                const std::vector<std::string> &boundaries)
+    {
+      SceneParameters::declare(prm);
+      TimeParameters::declare(prm);
+      declare_lists(prm);
+      for (const auto &b : bodies)
+        {
+          prm.enter_subsection("Body " + b);
+          BodyParameters::declare(prm);
+          prm.leave_subsection();
+        }
+      for (const auto &b : boundaries)
+        {
+          prm.enter_subsection("Boundary " + b);
+          BoundaryParameters::declare(prm);
+          prm.leave_subsection();
+        }
+      InitialStateParameters::declare(prm);
+      OutputParameters::declare(prm);
+    }
+
+    // deal.II's messages carry a banner and a stack trace; keep the line
+    // that says what is wrong.
+    std::string
+    short_message(const std::exception &e)
+    {
+      std::string        msg = e.what();
+      std::istringstream in(msg);
+      std::string        line, kept;
+      bool               in_info = false;
+      while (std::getline(in, line))
+        {
+          if (line.find("Additional information:") != std::string::npos)
+            {
+              in_info = true;
+              continue;
+            }
+          if (in_info)
+            {
+              if (line.find("Stacktrace") != std::string::npos ||
+                  line.find("------") != std::string::npos)
+                break;
+              const auto p = line.find_first_not_of(' ');
+              if (p != std::string::npos)
+                kept += (kept.empty() ? "" : " ") + line.substr(p);
+            }
+        }
+      return kept.empty() ? msg : kept;
+    }
+  } // namespace
+
+  Parameters
+  Parameters::from_string(const std::string &text,
+                          const std::string &base_dir,
+                          const std::string &name)
+  {
+    Parameters p;
+    p.file     = name;
+    p.base_dir = base_dir.empty() ? "." : base_dir;
+    try
+      {
+        // First pass: only the lists of names, to know which subsections
+        // to declare.
+        ParameterHandler lists;
+        declare_lists(lists);
+        {
+          std::istringstream in(text);
+          lists.parse_input(in, name, "", true);
+        }
+        lists.enter_subsection("Bodies");
+        const auto body_names = get_names(lists, "Names");
+        lists.leave_subsection();
+        lists.enter_subsection("Boundaries");
+        const auto boundary_names = get_names(lists, "Names");
+        lists.leave_subsection();
+        if (body_names.empty())
+          throw InputError("entry 'Bodies/Names' is empty: expected the "
+                           "comma-separated names of the bodies (Gmsh "
+                           "physical surfaces)");
+
+        // Second pass: everything, strictly.
+        ParameterHandler prm;
+        declare_all(prm, body_names, boundary_names);
+        {
+          std::istringstream in(text);
+          prm.parse_input(in, name, "", false);
+        }
+        p.scene.parse(prm);
+        p.time.parse(prm);
+        for (const auto &b : body_names)
+          {
+            prm.enter_subsection("Body " + b);
+            p.bodies.emplace_back();
+            p.bodies.back().parse(prm, b);
+            prm.leave_subsection();
+          }
+        for (const auto &b : boundary_names)
+          {
+            prm.enter_subsection("Boundary " + b);
+            p.boundaries.emplace_back();
+            p.boundaries.back().parse(prm, b);
+            prm.leave_subsection();
+          }
+        p.initial_state.parse(prm);
+        p.output.parse(prm);
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(name + ": " + e.what());
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError(name + ": " + short_message(e));
+      }
+    return p;
+  }
+
+  Parameters
+  Parameters::from_file(const std::string &file)
+  {
+    std::ifstream in(file);
+    if (!in)
+      throw InputError(file + ": cannot open the scene file");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const auto slash = file.find_last_of('/');
+    return from_string(buffer.str(),
+                       slash == std::string::npos ? "." : file.substr(0, slash),
+                       file);
+  }
+
+  void
+  Parameters::print_all(std::ostream &out)
+  {
+    ParameterHandler prm;
+    declare_all(prm, {"<name>"}, {"<name>"});
+    prm.print_parameters(out, ParameterHandler::Text);
+  }
+
+  std::string
+  Parameters::resolve(const std::string &path) const
+  {
+    if (path.empty() || path[0] == '/')
+      return path;
+    return base_dir + "/" + path;
+  }
+
+  const BodyParameters *
+  Parameters::find_body(const std::string &name) const
+  {
+    for (const auto &b : bodies)
+      if (b.name == name)
+        return &b;
+    return nullptr;
+  }
+} // namespace fdem
