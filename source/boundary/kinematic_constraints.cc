@@ -77,6 +77,8 @@ namespace fdem
     try
       {
         f->initialize("x,y,t", expr, {{"pi", M_PI}}, true);
+        // muparser parses on first use: evaluate once to find errors now.
+        f->value(dealii::Point<2>());
       }
     catch (...)
       {

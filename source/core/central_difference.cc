@@ -60,6 +60,11 @@ namespace fdem
     if (constraints)
       constraints->apply(s, s.time + 0.5 * dt);
 
+    if (keep)
+      {
+        x_old = s.x;
+        y_old = s.y;
+      }
     double *x = s.x.data(), *y = s.y.data();
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -70,6 +75,13 @@ namespace fdem
     ++s.step;
     for (auto *c : contributors)
       c->end_step(s);
+  }
+
+  void
+  CentralDifference::swap_level(NodalState &s)
+  {
+    std::swap(s.x, x_old);
+    std::swap(s.y, y_old);
   }
 
   double

@@ -49,7 +49,7 @@ namespace fdem
     void
     relax();
     double
-    total_energy(std::vector<EnergyTerm> &terms) const;
+    total_energy(std::vector<EnergyTerm> &terms);
     std::string
     output_directory() const
     {
@@ -160,11 +160,20 @@ namespace fdem
                           constraints.roller(node, -ty / l, tx / l);
                           break;
                         case BoundaryParameters::Type::velocity:
-                          constraints.prescribe(node,
-                                                bc.velocity_x,
-                                                bc.velocity_y,
-                                                bc.constrain_x,
-                                                bc.constrain_y);
+                          try
+                            {
+                              constraints.prescribe(node,
+                                                    bc.velocity_x,
+                                                    bc.velocity_y,
+                                                    bc.constrain_x,
+                                                    bc.constrain_y);
+                            }
+                          catch (const InputError &e)
+                            {
+                              throw InputError(prm.file +
+                                               ": subsection 'Boundary " +
+                                               bc.name + "': " + e.what());
+                            }
                           break;
                         default:
                           break;
@@ -209,11 +218,18 @@ namespace fdem
   }
 
   double
-  Simulation::Impl::total_energy(std::vector<EnergyTerm> &terms) const
+  Simulation::Impl::total_energy(std::vector<EnergyTerm> &terms)
   {
+    // Stored energies at the integer level x(n) that pairs with the
+    // product-form kinetic energy.
     terms.clear();
+    const bool level = integrator.kept_level();
+    if (level)
+      integrator.swap_level(s);
     for (const auto *c : integrator.contributors)
       c->energy(s, terms);
+    if (level)
+      integrator.swap_level(s);
     terms.push_back({"boundary work", constraints.work(), EnergyTerm::work});
     double E = integrator.kinetic_energy(s);
     for (const auto &t : terms)
@@ -282,10 +298,16 @@ namespace fdem
         }
     m.x_start = s.x;
     m.y_start = s.y;
+    reset_energy_balance();
+    m.initialized = true;
+  }
+
+  void
+  Simulation::reset_energy_balance()
+  {
     std::vector<EnergyTerm> terms;
-    m.energy0      = m.total_energy(terms);
-    m.energy_scale = 0;
-    m.initialized  = true;
+    impl->energy0      = impl->total_energy(terms);
+    impl->energy_scale = 0;
   }
 
   void

@@ -26,15 +26,28 @@ namespace fdem
     void
     compute_forces(NodalState &s, double dt);
 
-    // One step of length dt. With keep_velocities, the velocities before
-    // the update are kept for kinetic_energy().
+    // One step of length dt. With keep_level, the velocities v(n-1/2) and
+    // the positions x(n) before the update are kept, so that the energy can
+    // be evaluated at the integer time level n (see kinetic_energy).
     void
-    step(NodalState &s, double dt, bool keep_velocities = false);
+    step(NodalState &s, double dt, bool keep_level = false);
 
-    // Kinetic energy at the last integer time level, in the product form
-    // 1/2 m v(n-1/2).v(n+1/2) that leap-frog conserves with the potential.
+    // Kinetic energy at the integer time level n of the last step, in the
+    // product form 1/2 m v(n-1/2).v(n+1/2): together with the potential
+    // energy at x(n) it is exactly conserved by leap-frog for a linear
+    // system.
     double
     kinetic_energy(const NodalState &s) const;
+
+    // Whether the last step kept level n; then swap_level() exchanges the
+    // positions in s with the kept x(n) (call it twice to restore).
+    bool
+    kept_level() const
+    {
+      return have_old;
+    }
+    void
+    swap_level(NodalState &s);
 
     // Largest eigenvalue of M^-1 K [1/s^2] for the linearisation of the
     // forces at the current positions, by power iteration on finite
@@ -48,7 +61,7 @@ namespace fdem
     critical_time_step(double max_eigenvalue) const;
 
   private:
-    std::vector<double> vx_old, vy_old;
+    std::vector<double> vx_old, vy_old, x_old, y_old;
     bool                have_old = false;
   };
 } // namespace fdem

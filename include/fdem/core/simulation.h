@@ -70,6 +70,10 @@ namespace fdem
     kinetic_energy() const;
     double
     energy_balance_error();
+    // Takes the current state as the reference E(0) of the balance (after a
+    // tool or test has set up a state by hand).
+    void
+    reset_energy_balance();
 
     // Probes.
     unsigned int
