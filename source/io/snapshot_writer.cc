@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 namespace fdem
@@ -42,9 +43,10 @@ namespace fdem
                         const std::vector<double>       &y_start)
   {
     using namespace dealii;
-    const unsigned int       index = records.size();
-    std::vector<std::string> pieces;
-    char                     tag[32];
+    const unsigned int          index = records.size();
+    std::vector<std::string>    pieces;
+    std::unique_ptr<DataOut<2>> last;
+    char                        tag[32];
     std::snprintf(tag, sizeof(tag), "%05u", index);
     for (const Body *b : bodies)
       {
@@ -77,7 +79,8 @@ namespace fdem
                                  3 * t[2] * t[2]);
             body[c]       = b->index;
           }
-        DataOut<2> out;
+        auto  data_out = std::make_unique<DataOut<2>>();
+        auto &out      = *data_out;
         out.attach_dof_handler(b->dof_handler);
         const std::vector<
           DataComponentInterpretation::DataComponentInterpretation>
@@ -113,43 +116,13 @@ namespace fdem
         out.write_vtu(text);
         write_file_atomically(directory + "/" + name, text.str());
         pieces.push_back(name);
+        last = std::move(data_out);
       }
+    // All bodies write the same fields: the last body's DataOut describes
+    // them in the PVTU record that joins the pieces.
     {
-      // The PVTU record needs a DataOut with the same fields; any body's
-      // field names are the same.
-      std::ostringstream             text;
-      const std::vector<std::string> names = {"displacement",
-                                              "displacement",
-                                              "dynamic_displacement",
-                                              "dynamic_displacement",
-                                              "velocity",
-                                              "velocity"};
-      // Write the PVTU by hand: DataOutInterface::write_pvtu_record needs
-      // patches, which we do not keep.
-      text << "<?xml version=\"1.0\"?>\n"
-           << "<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" "
-              "byte_order=\"LittleEndian\">\n"
-           << "  <PUnstructuredGrid GhostLevel=\"0\">\n"
-           << "    <PPointData Vectors=\"displacement\">\n";
-      for (const auto *f : {"displacement", "dynamic_displacement", "velocity"})
-        text << "      <PDataArray type=\"Float32\" Name=\"" << f
-             << "\" NumberOfComponents=\"3\" format=\"ascii\"/>\n";
-      text << "    </PPointData>\n    <PCellData>\n";
-      for (const auto *f : {"stress_xx",
-                            "stress_yy",
-                            "stress_xy",
-                            "stress_zz",
-                            "von_mises",
-                            "body"})
-        text << "      <PDataArray type=\"Float32\" Name=\"" << f
-             << "\" format=\"ascii\"/>\n";
-      text << "    </PCellData>\n    <PPoints>\n"
-           << "      <PDataArray type=\"Float32\" NumberOfComponents=\"3\"/>\n"
-           << "    </PPoints>\n";
-      for (const auto &p : pieces)
-        text << "    <Piece Source=\"" << p << "\"/>\n";
-      text << "  </PUnstructuredGrid>\n</VTKFile>\n";
-      (void)names;
+      std::ostringstream text;
+      last->write_pvtu_record(text, pieces);
       const std::string pvtu = std::string("solution-") + tag + ".pvtu";
       write_file_atomically(directory + "/" + pvtu, text.str());
       records.emplace_back(s.time, pvtu);
