@@ -50,6 +50,9 @@ deal_ii_setup_target(roofline_probe)
 if(FDEM_NATIVE)
   target_compile_options(roofline_probe PRIVATE -march=native)
 endif()
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(roofline_probe PRIVATE -O3)
+endif()
 add_custom_target(bench
   COMMAND ${CMAKE_COMMAND} -E env FDEM_PROBE=$<TARGET_FILE:roofline_probe>
           $<TARGET_FILE:fdem_bench>

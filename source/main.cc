@@ -1,6 +1,7 @@
 // fdem: run a scene from its parameter file.
 //   fdem scene.prm              run the scene
 //   fdem --print-parameters     list every entry with its unit and help
+//   fdem --describe-parameters  the same with the allowed values of each
 //   fdem --threads N scene.prm  use N threads (default 1, or FDEM_THREADS)
 #include <fdem/core/simulation.h>
 #include <fdem/scene/parameters.h>
@@ -16,7 +17,7 @@ namespace
   usage()
   {
     std::cerr << "usage: fdem [--threads N] scene.prm\n"
-                 "       fdem --print-parameters\n";
+                 "       fdem --print-parameters | --describe-parameters\n";
   }
 
   // The deterministic scalars of a run, for the test suite.
@@ -54,12 +55,14 @@ main(int argc, char **argv)
   if (const char *env = std::getenv("FDEM_THREADS"))
     threads = std::max(1, std::atoi(env));
   std::string scene;
-  bool        print = false;
+  bool        print = false, describe = false;
   for (int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
       if (a == "--print-parameters")
         print = true;
+      else if (a == "--describe-parameters")
+        print = describe = true;
       else if (a == "--threads" && i + 1 < argc)
         threads = std::max(1, std::atoi(argv[++i]));
       else if (a == "--help" || a == "-h")
@@ -79,7 +82,7 @@ main(int argc, char **argv)
   fdem::Session session(argc, argv, threads);
   if (print)
     {
-      fdem::Parameters::print_all(std::cout);
+      fdem::Parameters::print_all(std::cout, describe);
       return 0;
     }
   if (scene.empty())

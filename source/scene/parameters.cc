@@ -502,11 +502,13 @@ namespace fdem
   }
 
   void
-  Parameters::print_all(std::ostream &out)
+  Parameters::print_all(std::ostream &out, const bool with_patterns)
   {
     ParameterHandler prm;
     declare_all(prm, {"<name>"}, {"<name>"});
-    prm.print_parameters(out, ParameterHandler::Text);
+    prm.print_parameters(out,
+                         with_patterns ? ParameterHandler::Description :
+                                         ParameterHandler::PRM);
   }
 
   std::string

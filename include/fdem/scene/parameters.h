@@ -156,9 +156,10 @@ namespace fdem
                 const std::string &base_dir,
                 const std::string &name = "<string>");
 
-    // Prints every entry with its unit and help text.
+    // Prints every entry with its default, unit and help text, as a scene
+    // file template; with_patterns adds the allowed values of each entry.
     static void
-    print_all(std::ostream &out);
+    print_all(std::ostream &out, bool with_patterns = false);
 
     // A path from the scene file, resolved against base_dir.
     std::string
