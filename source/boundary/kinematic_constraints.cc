@@ -29,7 +29,7 @@ namespace fdem
     if (index_of_node[node] < 0)
       {
         index_of_node[node] = entries_.size();
-        entries_.push_back({node, 3, 0, 0, -1, -1});
+        entries_.push_back({node, 3, 0, 0, -1, -1, -1, -1});
       }
     return entries_[index_of_node[node]];
   }
@@ -105,6 +105,30 @@ namespace fdem
   }
 
   void
+  KinematicConstraints::prescribe(const unsigned int                 node,
+                                  std::shared_ptr<const TimeHistory> vx,
+                                  std::shared_ptr<const TimeHistory> vy)
+  {
+    auto index = [this](std::shared_ptr<const TimeHistory> h) {
+      for (std::size_t k = 0; k < histories.size(); ++k)
+        if (histories[k] == h)
+          return int(k);
+      histories.push_back(std::move(h));
+      return int(histories.size() - 1);
+    };
+    auto &e = entry(node);
+    if (e.kind != 2)
+      {
+        e.kind = 2;
+        e.fx = e.fy = -1;
+      }
+    if (vx)
+      e.hx = index(vx);
+    if (vy)
+      e.hy = index(vy);
+  }
+
+  void
   KinematicConstraints::save_velocities(const NodalState &s)
   {
     vx_before.resize(entries_.size());
@@ -141,9 +165,13 @@ namespace fdem
               }
               case 2: {
                 const dealii::Point<2> p(s.x[i], s.y[i]);
-                if (e.fx >= 0)
+                if (e.hx >= 0)
+                  px = histories[e.hx]->value(t);
+                else if (e.fx >= 0)
                   px = expressions->functions[e.fx]->value(p);
-                if (e.fy >= 0)
+                if (e.hy >= 0)
+                  py = histories[e.hy]->value(t);
+                else if (e.fy >= 0)
                   py = expressions->functions[e.fy]->value(p);
                 break;
               }
@@ -178,9 +206,9 @@ namespace fdem
           }
         else if (e.kind == 2)
           {
-            if (e.fx >= 0)
+            if (e.holds_x())
               ux[i] = 0;
-            if (e.fy >= 0)
+            if (e.holds_y())
               uy[i] = 0;
           }
       }

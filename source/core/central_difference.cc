@@ -8,6 +8,35 @@
 namespace fdem
 {
   void
+  CentralDifference::set_up_damping()
+  {
+    damped.clear();
+    damping_parts.clear();
+    std::vector<int> index_of_node;
+    for (unsigned int c = 0; c < contributors.size(); ++c)
+      {
+        std::vector<NodalDamping> d;
+        contributors[c]->nodal_damping(d);
+        for (const auto &e : d)
+          {
+            if (e.node >= index_of_node.size())
+              index_of_node.resize(e.node + 1, -1);
+            if (index_of_node[e.node] < 0)
+              {
+                index_of_node[e.node] = damped.size();
+                damped.push_back({e.node, 0, 0, 0});
+              }
+            auto &n = damped[index_of_node[e.node]];
+            n.cxx += e.cxx;
+            n.cxy += e.cxy;
+            n.cyy += e.cyy;
+            damping_parts.push_back(
+              {c, unsigned(index_of_node[e.node]), e.cxx, e.cxy, e.cyy});
+          }
+      }
+  }
+
+  void
   CentralDifference::compute_forces(NodalState &s, const double dt)
   {
     std::fill(s.fx.begin(), s.fx.end(), 0.);
@@ -31,6 +60,15 @@ namespace fdem
       have_old = false;
     if (constraints)
       constraints->save_velocities(s);
+    const std::size_t nd = damped.size();
+    auto             &vm = damp_vm, &vf = damp_vf;
+    vm.resize(2 * nd);
+    vf.resize(2 * nd);
+    for (std::size_t k = 0; k < nd; ++k)
+      {
+        vm[2 * k]     = s.vx[damped[k].node];
+        vm[2 * k + 1] = s.vy[damped[k].node];
+      }
 
     double       *vx = s.vx.data(), *vy = s.vy.data();
     const double *fx = s.fx.data(), *fy = s.fy.data(), *im = s.inv_mass.data();
@@ -57,8 +95,47 @@ namespace fdem
           vx[i] += dt * fx[i] * im[i];
           vy[i] += dt * fy[i] * im[i];
         }
+    // Damped nodes: (M + dt/2 C) v+ = M v* - dt/2 C v-, where
+    // M v* = M v- + dt f is the undamped update just made.
+    for (std::size_t k = 0; k < nd; ++k)
+      {
+        const auto  &d = damped[k];
+        const double m = s.mass[d.node], h = 0.5 * dt;
+        const double ax = vm[2 * k], ay = vm[2 * k + 1];
+        const double rx  = m * vx[d.node] - h * (d.cxx * ax + d.cxy * ay);
+        const double ry  = m * vy[d.node] - h * (d.cxy * ax + d.cyy * ay);
+        const double a11 = m + h * d.cxx, a12 = h * d.cxy, a22 = m + h * d.cyy;
+        const double det = a11 * a22 - a12 * a12;
+        vx[d.node]       = (a22 * rx - a12 * ry) / det;
+        vy[d.node]       = (a11 * ry - a12 * rx) / det;
+        vf[2 * k]        = vx[d.node];
+        vf[2 * k + 1]    = vy[d.node];
+      }
     if (constraints)
       constraints->apply(s, s.time + 0.5 * dt);
+    // Energy dissipated by each contributor's damping: the damping force
+    // used, C (v- + v*)/2 with v* the damped update, working on the mean
+    // of the two half-step velocities actually taken (they differ only at
+    // nodes with prescribed motion).
+    if (nd > 0)
+      {
+        std::vector<double> dissipated(contributors.size(), 0.);
+        for (const auto &p : damping_parts)
+          {
+            const unsigned int i   = damped[p.damped_index].node;
+            const unsigned int k   = p.damped_index;
+            const double       fx_ = 0.5 * (vm[2 * k] + vf[2 * k]),
+                         fy_       = 0.5 * (vm[2 * k + 1] + vf[2 * k + 1]);
+            const double ux        = 0.5 * (vm[2 * k] + vx[i]),
+                         uy        = 0.5 * (vm[2 * k + 1] + vy[i]);
+            dissipated[p.contributor] +=
+              dt * ((p.cxx * fx_ + p.cxy * fy_) * ux +
+                    (p.cxy * fx_ + p.cyy * fy_) * uy);
+          }
+        for (unsigned int c = 0; c < contributors.size(); ++c)
+          if (dissipated[c] != 0)
+            contributors[c]->add_damping_dissipation(dissipated[c]);
+      }
 
     double *x = s.x.data(), *y = s.y.data();
     for (std::size_t i = 0; i < n; ++i)

@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 
+#include <fdem/boundary/absorbing_boundary.h>
 #include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/core/central_difference.h>
 #include <fdem/core/simulation.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -34,7 +36,9 @@ namespace fdem
     CohesiveInterfaces                 interfaces;
     Gravity                            gravity;
     KinematicConstraints               constraints;
+    AbsorbingBoundary                  absorbing;
     CentralDifference                  integrator;
+    std::vector<unsigned int>          probe_nodes;
 
     double              dt           = 0;
     double              dt_stable    = 0;
@@ -46,6 +50,12 @@ namespace fdem
     explicit Impl(const Parameters &p);
     void
     build_constraints();
+    void
+    build_seismic_source();
+    std::shared_ptr<const TimeHistory>
+    history(const TimeHistoryParameters &g, const std::string &where) const;
+    unsigned int
+    nearest_node(double X, double Y, int body) const;
     void
     relax();
     double
@@ -116,7 +126,77 @@ namespace fdem
       integrator.contributors.push_back(&interfaces);
     integrator.contributors.push_back(&gravity);
     build_constraints();
+    build_seismic_source();
+    if (!absorbing.empty())
+      integrator.contributors.push_back(&absorbing);
     integrator.constraints = &constraints;
+    integrator.set_up_damping();
+    for (const auto &p : prm.probes.points)
+      probe_nodes.push_back(nearest_node(p[0], p[1], -1));
+  }
+
+  std::shared_ptr<const TimeHistory>
+  Simulation::Impl::history(const TimeHistoryParameters &g,
+                            const std::string           &where) const
+  {
+    if (!g.given)
+      return nullptr;
+    try
+      {
+        return std::make_shared<const TimeHistory>(
+          make_velocity_history(g.spec, prm.base_dir));
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError(prm.file + ": subsection '" + where +
+                         "': " + e.what());
+      }
+  }
+
+  unsigned int
+  Simulation::Impl::nearest_node(const double X,
+                                 const double Y,
+                                 const int    body) const
+  {
+    unsigned int best = dealii::numbers::invalid_unsigned_int;
+    double       d2   = std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < s.n_nodes(); ++i)
+      {
+        if (body >= 0 && s.body[i] != static_cast<unsigned int>(body))
+          continue;
+        const double d =
+          (s.X[i] - X) * (s.X[i] - X) + (s.Y[i] - Y) * (s.Y[i] - Y);
+        if (d < d2)
+          {
+            d2   = d;
+            best = i;
+          }
+      }
+    return best;
+  }
+
+  void
+  Simulation::Impl::build_seismic_source()
+  {
+    const auto &src = prm.seismic_source;
+    if (src.points.empty())
+      return;
+    int body = -1;
+    if (!src.body.empty())
+      {
+        for (const auto &b : bodies)
+          if (b->parameters.name == src.body)
+            body = b->index;
+        if (body < 0)
+          throw InputError(prm.file + ": entry 'Seismic source/Body' = '" +
+                           src.body + "' is not a body of the scene");
+      }
+    const auto hx =
+      history(src.ground_motion[0], "Seismic source/Ground motion x");
+    const auto hy =
+      history(src.ground_motion[1], "Seismic source/Ground motion y");
+    for (const auto &p : src.points)
+      constraints.prescribe(nearest_node(p[0], p[1], body), hx, hy);
   }
 
   void
@@ -132,6 +212,19 @@ namespace fdem
                            prm.resolve(prm.scene.mesh_file));
         if (bc.type == BoundaryParameters::Type::free)
           continue;
+        const std::string where = "Boundary " + bc.name + "/Ground motion ";
+        const auto        hx    = history(bc.ground_motion[0], where + "x");
+        const auto        hy    = history(bc.ground_motion[1], where + "y");
+        if (bc.type == BoundaryParameters::Type::absorbing)
+          {
+            unsigned int n_faces = 0;
+            for (const auto &b : bodies)
+              n_faces += absorbing.add_faces(*b, *line, hx, hy);
+            if (n_faces == 0)
+              throw InputError(prm.file + ": absorbing boundary '" + bc.name +
+                               "' has no segment on the boundary of a body");
+            continue;
+          }
         for (const auto &b : bodies)
           {
             // Nodes of this body at each vertex.
@@ -160,11 +253,16 @@ namespace fdem
                           constraints.roller(node, -ty / l, tx / l);
                           break;
                         case BoundaryParameters::Type::velocity:
+                          // A ground motion replaces the expression of
+                          // its component.
                           constraints.prescribe(node,
                                                 bc.velocity_x,
                                                 bc.velocity_y,
-                                                bc.constrain_x,
-                                                bc.constrain_y);
+                                                bc.constrain_x && !hx,
+                                                bc.constrain_y && !hy);
+                          constraints.prescribe(node,
+                                                bc.constrain_x ? hx : nullptr,
+                                                bc.constrain_y ? hy : nullptr);
                           break;
                         default:
                           break;
@@ -345,6 +443,42 @@ namespace fdem
       snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
     write_energy();
 
+    // Probes: velocity and acceleration of the nearest nodes at the integer
+    // time level t_n between the two half steps kept by the last step,
+    // v(t_n) = (v(n-1/2) + v(n+1/2))/2, a(t_n) = (v(n+1/2) - v(n-1/2))/dt.
+    std::ofstream probes;
+    if (!m.probe_nodes.empty())
+      {
+        probes.open(dir + "/probes.csv");
+        if (!probes)
+          throw InputError(dir + "/probes.csv: cannot write the probes CSV");
+        probes << "time";
+        for (const auto &name : m.prm.probes.names)
+          probes << "," << name << "_vx," << name << "_vy," << name << "_ax,"
+                 << name << "_ay";
+        probes << "\n";
+      }
+    auto write_probes = [&]() {
+      if (m.probe_nodes.empty() || !m.integrator.has_old_velocities())
+        return;
+      const auto &ox = m.integrator.old_vx(), &oy = m.integrator.old_vy();
+      char        buf[128];
+      std::snprintf(buf, sizeof(buf), "%.9g", s.time - m.dt);
+      std::string row = buf;
+      for (const unsigned int i : m.probe_nodes)
+        {
+          std::snprintf(buf,
+                        sizeof(buf),
+                        ",%.9g,%.9g,%.9g,%.9g",
+                        0.5 * (ox[i] + s.vx[i]),
+                        0.5 * (oy[i] + s.vy[i]),
+                        (s.vx[i] - ox[i]) / m.dt,
+                        (s.vy[i] - oy[i]) / m.dt);
+          row += buf;
+        }
+      probes << row << "\n" << std::flush;
+    };
+
     double        next_vtu   = op.vtu_interval > 0 ? op.vtu_interval : t_end;
     double        next_csv   = op.csv_interval;
     const auto    t0         = std::chrono::steady_clock::now();
@@ -361,6 +495,7 @@ namespace fdem
         if (csv_due)
           {
             write_energy();
+            write_probes();
             while (next_csv <= s.time + eps)
               next_csv += op.csv_interval > 0 ? op.csv_interval : m.dt;
           }
@@ -498,22 +633,7 @@ namespace fdem
   unsigned int
   Simulation::nearest_node(const double X, const double Y, const int body) const
   {
-    const auto  &s    = impl->s;
-    unsigned int best = 0;
-    double       d2   = std::numeric_limits<double>::max();
-    for (std::size_t i = 0; i < s.n_nodes(); ++i)
-      {
-        if (body >= 0 && s.body[i] != static_cast<unsigned int>(body))
-          continue;
-        const double d =
-          (s.X[i] - X) * (s.X[i] - X) + (s.Y[i] - Y) * (s.Y[i] - Y);
-        if (d < d2)
-          {
-            d2   = d;
-            best = i;
-          }
-      }
-    return best;
+    return impl->nearest_node(X, Y, body);
   }
 
   std::array<double, 4>

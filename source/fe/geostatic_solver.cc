@@ -63,9 +63,9 @@ namespace fdem
           }
         else
           {
-            if (e.fx >= 0)
+            if (e.holds_x())
               cm.add_line(dx);
-            if (e.fy >= 0)
+            if (e.holds_y())
               cm.add_line(dy);
           }
       }

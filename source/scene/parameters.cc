@@ -39,7 +39,115 @@ namespace fdem
     }
 
     const dealii::Patterns::List two_doubles(Double(), 2, 2);
+
+    // "x, y; x, y; ...": any number of points.
+    const dealii::Patterns::List
+      point_list(dealii::Patterns::List(Double(), 2, 2, ","),
+                 0,
+                 dealii::Patterns::List::max_int_value,
+                 ";");
+
+    std::vector<std::array<double, 2>>
+    get_points(ParameterHandler &prm, const std::string &entry)
+    {
+      std::vector<std::array<double, 2>> points;
+      for (const auto &p :
+           dealii::Utilities::split_string_list(prm.get(entry), ';'))
+        if (!p.empty())
+          {
+            const auto v = dealii::Utilities::string_to_double(
+              dealii::Utilities::split_string_list(p, ','));
+            points.push_back({{v[0], v[1]}});
+          }
+      return points;
+    }
+
+    // Subsections 'Ground motion x' and 'Ground motion y'.
+    void
+    declare_ground_motion(ParameterHandler &prm)
+    {
+      for (const char *c : {"x", "y"})
+        {
+          prm.enter_subsection(std::string("Ground motion ") + c);
+          TimeHistoryParameters::declare(prm);
+          prm.leave_subsection();
+        }
+    }
+
+    void
+    parse_ground_motion(ParameterHandler                     &prm,
+                        std::array<TimeHistoryParameters, 2> &motion)
+    {
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          prm.enter_subsection(std::string("Ground motion ") + "xy"[d]);
+          motion[d].parse(prm);
+          prm.leave_subsection();
+        }
+    }
   } // namespace
+
+  void
+  TimeHistoryParameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Type",
+                      "none",
+                      Selection("none|expression|AT2|CSV"),
+                      "Where the history comes from: none (no history), an "
+                      "expression of t, a PEER AT2 record or a two-column "
+                      "CSV file (t [s], value). Records are zero before "
+                      "their first and after their last sample.");
+    prm.declare_entry("Expression",
+                      "0",
+                      dealii::Patterns::Anything(),
+                      "Type expression: the value as a muparser expression "
+                      "of t [s] with the constants pi and g = 9.81 m/s^2, in "
+                      "the given Units.");
+    prm.declare_entry("File",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "Types AT2 and CSV: the record file, relative to the "
+                      "scene file.");
+    prm.declare_entry("Units",
+                      "default",
+                      Selection("default|g|m/s^2|cm/s^2|m/s|cm/s"),
+                      "Units of the values; default: g for AT2 files, m/s^2 "
+                      "or m/s (after Quantity) otherwise.");
+    prm.declare_entry("Scale",
+                      "1",
+                      Double(-1e6, 1e6),
+                      "Multiplies the values, before the unit conversion "
+                      "[-].");
+    prm.declare_entry("Quantity",
+                      "velocity",
+                      Selection("velocity|acceleration"),
+                      "What the values are. An acceleration is integrated to "
+                      "a velocity that ends at rest (least-squares quadratic "
+                      "baseline correction, Berg & Housner 1961).");
+    prm.declare_entry("Sample interval",
+                      "0.001",
+                      Double(1e-6, 1),
+                      "Only for an acceleration expression: it is sampled "
+                      "with this interval [s] from 0 to the end time before "
+                      "it is integrated.");
+  }
+
+  void
+  TimeHistoryParameters::parse(ParameterHandler &prm)
+  {
+    const std::string type = prm.get("Type");
+    given                  = type != "none";
+    spec.type              = given ? type : "expression";
+    spec.expression        = prm.get("Expression");
+    spec.file              = prm.get("File");
+    spec.units     = prm.get("Units") == "default" ? "" : prm.get("Units");
+    spec.scale     = prm.get_double("Scale");
+    spec.quantity  = prm.get("Quantity");
+    spec.sample_dt = prm.get_double("Sample interval");
+    if (given && type != "expression" && spec.file.empty())
+      throw InputError("entry 'File' is empty: a history of Type " + type +
+                       " needs the record file");
+  }
 
   void
   SceneParameters::declare(ParameterHandler &prm)
@@ -172,6 +280,14 @@ namespace fdem
                       Double(0, 1),
                       "Gravity acting on this body, as a fraction of the "
                       "scene's gravity [-].");
+    prm.declare_entry(
+      "Base region factor",
+      "1",
+      Double(1, 1e6),
+      "Makes the body a base region (Lisjak & Grasselli 2011, sec. 3.2) "
+      "when > 1: density and Young's modulus are multiplied by this factor, "
+      "so the wave speeds stay and the impedance rho c grows by it, and "
+      "gravity is zero in the body whatever its Gravity factor [-].");
     prm.declare_entry("Bond penalty factor",
                       "50",
                       Double(1),
@@ -196,6 +312,7 @@ namespace fdem
     material.viscosity      = prm.get_double("Viscosity");
     gravity_factor          = prm.get_double("Gravity factor");
     bond_penalty_factor     = prm.get_double("Bond penalty factor");
+    base_region_factor      = prm.get_double("Base region factor");
     initial_velocity        = get_pair(prm, "Initial velocity");
     const std::string where = "subsection 'Body " + body_name + "': ";
     if (!(material.density > 0))
@@ -204,6 +321,12 @@ namespace fdem
     if (!(material.youngs_modulus > 0))
       throw InputError(where + "'Young modulus' must be > 0 Pa, got " +
                        prm.get("Young modulus"));
+    if (base_region_factor > 1)
+      {
+        material.density *= base_region_factor;
+        material.youngs_modulus *= base_region_factor;
+        gravity_factor = 0;
+      }
   }
 
   void
@@ -211,11 +334,14 @@ namespace fdem
   {
     prm.declare_entry("Type",
                       "free",
-                      Selection("free|fixed|roller|velocity"),
+                      Selection("free|fixed|roller|velocity|absorbing"),
                       "free: no condition; fixed: both displacement "
                       "components held; roller: the normal component held; "
                       "velocity: the components chosen below follow the "
-                      "given velocity.");
+                      "given velocity (a seismic source on a line, or a "
+                      "rigid base motion); absorbing: Lysmer-Kuhlemeyer "
+                      "dashpots, and with a ground motion the incident wave "
+                      "of a compliant base.");
     prm.declare_entry("Velocity x",
                       "0",
                       dealii::Patterns::Anything(),
@@ -233,6 +359,10 @@ namespace fdem
                       "true",
                       Bool(),
                       "Type velocity: whether vy is prescribed.");
+    // Ground motion x, y: for Type velocity the prescribed velocity
+    // component (in place of Velocity x, y); for Type absorbing the
+    // particle velocity of the incident wave.
+    declare_ground_motion(prm);
   }
 
   void
@@ -241,14 +371,88 @@ namespace fdem
   {
     name                = boundary_name;
     const std::string t = prm.get("Type");
-    type                = t == "fixed"    ? Type::fixed :
-                          t == "roller"   ? Type::roller :
-                          t == "velocity" ? Type::velocity :
-                                            Type::free;
+    type                = t == "fixed"     ? Type::fixed :
+                          t == "roller"    ? Type::roller :
+                          t == "velocity"  ? Type::velocity :
+                          t == "absorbing" ? Type::absorbing :
+                                             Type::free;
     velocity_x          = prm.get("Velocity x");
     velocity_y          = prm.get("Velocity y");
     constrain_x         = prm.get_bool("Constrain x");
     constrain_y         = prm.get_bool("Constrain y");
+    parse_ground_motion(prm, ground_motion);
+    const std::string where = "subsection 'Boundary " + boundary_name + "': ";
+    for (unsigned int d = 0; d < 2; ++d)
+      if (ground_motion[d].given && type != Type::velocity &&
+          type != Type::absorbing)
+        throw InputError(where + "a 'Ground motion' is given, but Type is " +
+                         t +
+                         ": expected Type velocity (prescribed motion) "
+                         "or absorbing (incident wave)");
+  }
+
+  void
+  SeismicSourceParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Seismic source");
+    prm.declare_entry("Points",
+                      "",
+                      point_list,
+                      "Reference points x, y [m], separated by ';', whose "
+                      "nearest nodes get the velocity of the ground motion "
+                      "below (empty: no source).");
+    prm.declare_entry("Body",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "If not empty, the nearest node is sought in this body "
+                      "only.");
+    declare_ground_motion(prm);
+    prm.leave_subsection();
+  }
+
+  void
+  SeismicSourceParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Seismic source");
+    points = get_points(prm, "Points");
+    body   = prm.get("Body");
+    parse_ground_motion(prm, ground_motion);
+    prm.leave_subsection();
+    if (!points.empty() && !ground_motion[0].given && !ground_motion[1].given)
+      throw InputError("subsection 'Seismic source': 'Points' are given but "
+                       "neither 'Ground motion x' nor 'Ground motion y' has "
+                       "a Type other than none");
+  }
+
+  void
+  ProbeParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Probes");
+    prm.declare_entry("Names",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "Comma-separated probe names (CSV column prefixes).");
+    prm.declare_entry("Points",
+                      "",
+                      point_list,
+                      "Reference points x, y [m] of the probes, separated by "
+                      "';', one per name; each probe follows the nearest "
+                      "node. Velocity [m/s] and acceleration [m/s^2] go to "
+                      "probes.csv at the CSV interval.");
+    prm.leave_subsection();
+  }
+
+  void
+  ProbeParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Probes");
+    names  = get_names(prm, "Names");
+    points = get_points(prm, "Points");
+    prm.leave_subsection();
+    if (names.size() != points.size())
+      throw InputError("subsection 'Probes': " + std::to_string(names.size()) +
+                       " names but " + std::to_string(points.size()) +
+                       " points: expected one point 'x, y' per name");
   }
 
   void
@@ -387,6 +591,8 @@ namespace fdem
           BoundaryParameters::declare(prm);
           prm.leave_subsection();
         }
+      SeismicSourceParameters::declare(prm);
+      ProbeParameters::declare(prm);
       InitialStateParameters::declare(prm);
       OutputParameters::declare(prm);
     }
@@ -473,8 +679,16 @@ namespace fdem
             p.boundaries.back().parse(prm, b);
             prm.leave_subsection();
           }
+        p.seismic_source.parse(prm);
+        p.probes.parse(prm);
         p.initial_state.parse(prm);
         p.output.parse(prm);
+        // An acceleration expression is sampled up to the end time.
+        for (auto &b : p.boundaries)
+          for (auto &g : b.ground_motion)
+            g.spec.end_time = p.time.end_time;
+        for (auto &g : p.seismic_source.ground_motion)
+          g.spec.end_time = p.time.end_time;
       }
     catch (const InputError &e)
       {

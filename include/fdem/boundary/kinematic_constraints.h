@@ -1,6 +1,7 @@
 #ifndef fdem_boundary_kinematic_constraints_h
 #define fdem_boundary_kinematic_constraints_h
 
+#include <fdem/boundary/time_history.h>
 #include <fdem/core/nodal_state.h>
 
 #include <memory>
@@ -11,7 +12,10 @@ namespace fdem
 {
   // Prescribed motion of nodes: fixed (both components at rest), roller (the
   // component along a normal at rest) and prescribed velocity components
-  // given as expressions of t, x, y. Applied to the half-step velocities of
+  // given as expressions of t, x, y or as time histories (records, with
+  // accelerations integrated and baseline corrected by TimeHistory): the
+  // seismic source at nodes of Lisjak & Grasselli (2011, sec. 3.2) and the
+  // rigid base motion. Applied to the half-step velocities of
   // the central difference scheme after each update; the reaction forces'
   // work is accumulated for the energy balance.
   class KinematicConstraints
@@ -33,6 +37,14 @@ namespace fdem
               const std::string &vy_expression,
               bool               constrain_x,
               bool               constrain_y);
+
+    // Prescribes velocity components of a node by time histories v(t)
+    // [m/s]; a null history leaves that component as it was (free, or
+    // prescribed by an expression).
+    void
+    prescribe(unsigned int                       node,
+              std::shared_ptr<const TimeHistory> vx,
+              std::shared_ptr<const TimeHistory> vy);
 
     // Remembers the velocities of the constrained nodes before an update.
     void
@@ -63,7 +75,19 @@ namespace fdem
       // prescribed components.
       unsigned int kind;
       double       nx, ny;
-      int          fx, fy; // expression index per component, -1 if free
+      int          fx, fy; // expression index per component, -1 if none
+      int          hx, hy; // history index per component, -1 if none
+      // For kind 2: whether the x (y) component is prescribed.
+      bool
+      holds_x() const
+      {
+        return fx >= 0 || hx >= 0;
+      }
+      bool
+      holds_y() const
+      {
+        return fy >= 0 || hy >= 0;
+      }
     };
     const std::vector<Entry> &
     entries() const
@@ -84,8 +108,9 @@ namespace fdem
     std::vector<double> vx_before, vy_before;
     std::vector<int>    index_of_node;
     struct Expressions;
-    std::unique_ptr<Expressions> expressions;
-    double                       work_ = 0;
+    std::unique_ptr<Expressions>                    expressions;
+    std::vector<std::shared_ptr<const TimeHistory>> histories;
+    double                                          work_ = 0;
   };
 } // namespace fdem
 

@@ -11,8 +11,12 @@ namespace fdem
 
   // Explicit central difference (leap-frog) with lumped mass:
   //   v(n+1/2) = v(n-1/2) + dt M^-1 f(n),  x(n+1) = x(n) + dt v(n+1/2),
-  // with prescribed motion applied to v(n+1/2). It only sums the force
-  // contributors; it knows nothing of the physics behind them.
+  // with prescribed motion applied to v(n+1/2). Nodal viscous damping C
+  // (2x2 per node, from any contributor) is taken at the mid step,
+  //   (M + dt/2 C) v(n+1/2) = (M - dt/2 C) v(n-1/2) + dt f(n),
+  // which is unconditionally stable in C, so dashpots do not lower the
+  // stable step (Belytschko, Liu & Moran 2000, sec. 6.2). It only sums the
+  // force contributors; it knows nothing of the physics behind them.
   class CentralDifference
   {
   public:
@@ -21,6 +25,11 @@ namespace fdem
     // Local non-viscous damping coefficient (Cundall): f -= alpha |f|
     // sign(v); used by dynamic relaxation only.
     double local_damping = 0;
+
+    // Collects the contributors' nodal damping (call after the
+    // contributors are set up, before the first step).
+    void
+    set_up_damping();
 
     // s.f = sum of the contributors' forces at the current state.
     void
@@ -47,9 +56,45 @@ namespace fdem
     double
     critical_time_step(double max_eigenvalue) const;
 
+    // Velocities v(n-1/2) kept by the last step with keep_velocities (for
+    // probes: the mean and the difference of the two half steps).
+    bool
+    has_old_velocities() const
+    {
+      return have_old;
+    }
+    const std::vector<double> &
+    old_vx() const
+    {
+      return vx_old;
+    }
+    const std::vector<double> &
+    old_vy() const
+    {
+      return vy_old;
+    }
+
   private:
     std::vector<double> vx_old, vy_old;
     bool                have_old = false;
+
+    // Damped nodes: the summed matrix per node and the contributors that
+    // fed it, with their own parts (for the dissipation of each).
+    struct DampedNode
+    {
+      unsigned int node;
+      double       cxx, cxy, cyy;
+    };
+    std::vector<DampedNode> damped;
+    struct DampingPart
+    {
+      unsigned int contributor;
+      unsigned int damped_index;
+      double       cxx, cxy, cyy;
+    };
+    std::vector<DampingPart> damping_parts;
+    // Per damped node: v(n-1/2) and the damped update, x and y.
+    std::vector<double> damp_vm, damp_vf;
   };
 } // namespace fdem
 

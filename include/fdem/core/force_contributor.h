@@ -24,6 +24,14 @@ namespace fdem
     Kind        kind;
   };
 
+  // A viscous damping matrix lumped to one node: the damping force on it is
+  // -C v with the symmetric C = [cxx cxy; cxy cyy] [N s/m per m thickness].
+  struct NodalDamping
+  {
+    unsigned int node;
+    double       cxx, cxy, cyy;
+  };
+
   // Every physical effect (elasticity of the continuum, cohesive interfaces,
   // gravity, contact, absorbing boundaries, ...) is a force contributor. The
   // integrator only sums contributors; it knows nothing of cracks or contact.
@@ -52,6 +60,23 @@ namespace fdem
     // Appends this contributor's terms of the energy balance at state s.
     virtual void
     energy(const NodalState &, std::vector<EnergyTerm> &) const
+    {
+    }
+
+    // Viscous damping this effect lumps to nodes. The integrator treats it
+    // implicitly in v(n+1/2) (see CentralDifference), so it does not lower
+    // the stable step; it is not part of add_forces(). Collected once at
+    // set-up by CentralDifference::set_up_damping().
+    virtual void
+    nodal_damping(std::vector<NodalDamping> &) const
+    {
+    }
+
+    // The integrator reports here the energy [J/m] that this effect's nodal
+    // damping dissipated over one step, C v_mid . v_mid dt with v_mid the
+    // mean of the two half-step velocities.
+    virtual void
+    add_damping_dissipation(double)
     {
     }
 

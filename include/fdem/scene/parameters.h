@@ -1,6 +1,8 @@
 #ifndef fdem_scene_parameters_h
 #define fdem_scene_parameters_h
 
+#include <fdem/boundary/time_history.h>
+
 #include <array>
 #include <iosfwd>
 #include <stdexcept>
@@ -74,16 +76,32 @@ namespace fdem
       elastic,
       fracturable
     };
-    std::string           name;
-    Kind                  kind;
-    MaterialParameters    material;
-    double                gravity_factor;
+    std::string        name;
+    Kind               kind;
+    MaterialParameters material;
+    double             gravity_factor;
+    // Base region (Lisjak & Grasselli 2011, sec. 3.2): density and E are
+    // multiplied by this factor (material holds the scaled values, so wave
+    // speeds stay and the impedance rho c grows by it) and gravity is zero.
+    double                base_region_factor;
     double                bond_penalty_factor;
     std::array<double, 2> initial_velocity;
     static void
     declare(dealii::ParameterHandler &prm);
     void
     parse(dealii::ParameterHandler &prm, const std::string &name);
+  };
+
+  // A seismic time history as the user writes it (one subsection): the
+  // fields of TimeHistorySpec, or Type none for no history.
+  struct TimeHistoryParameters
+  {
+    bool            given = false;
+    TimeHistorySpec spec;
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm);
   };
 
   struct BoundaryParameters
@@ -93,7 +111,8 @@ namespace fdem
       free,
       fixed,
       roller,
-      velocity
+      velocity,
+      absorbing
     };
     std::string name;
     Type        type;
@@ -101,10 +120,40 @@ namespace fdem
     std::string velocity_y;
     bool        constrain_x;
     bool        constrain_y;
+    // Subsections 'Ground motion x' and 'Ground motion y': for Type
+    // velocity the prescribed velocity (in place of the expressions), for
+    // Type absorbing the velocity of the incident wave (compliant base).
+    std::array<TimeHistoryParameters, 2> ground_motion;
     static void
     declare(dealii::ParameterHandler &prm);
     void
     parse(dealii::ParameterHandler &prm, const std::string &name);
+  };
+
+  // Subsection 'Seismic source': velocity histories prescribed at the
+  // nodes nearest to given points inside the model (Lisjak & Grasselli
+  // 2011, sec. 3.2).
+  struct SeismicSourceParameters
+  {
+    std::vector<std::array<double, 2>>   points;
+    std::string                          body; // empty: any body
+    std::array<TimeHistoryParameters, 2> ground_motion;
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm);
+  };
+
+  // Subsection 'Probes': named points whose nearest node's velocity and
+  // acceleration go to probes.csv at the CSV interval.
+  struct ProbeParameters
+  {
+    std::vector<std::string>           names;
+    std::vector<std::array<double, 2>> points;
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm);
   };
 
   struct InitialStateParameters
@@ -144,6 +193,8 @@ namespace fdem
     TimeParameters                  time;
     std::vector<BodyParameters>     bodies;
     std::vector<BoundaryParameters> boundaries;
+    SeismicSourceParameters         seismic_source;
+    ProbeParameters                 probes;
     InitialStateParameters          initial_state;
     OutputParameters                output;
 

@@ -1,0 +1,162 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <fdem/boundary/absorbing_boundary.h>
+#include <fdem/fe/body.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <utility>
+
+namespace fdem
+{
+  unsigned int
+  AbsorbingBoundary::add_faces(const Body                        &body,
+                               const SceneMesh::Region           &line,
+                               std::shared_ptr<const TimeHistory> vx_in,
+                               std::shared_ptr<const TimeHistory> vy_in)
+  {
+    // The line's segments as pairs of scene mesh points.
+    std::set<std::pair<unsigned int, unsigned int>> segments;
+    for (const auto &seg : line.cells)
+      segments.insert(std::minmax(seg[0], seg[1]));
+
+    const auto  &mat = body.parameters.material;
+    const double rho = mat.density;
+    const double cp = mat.p_wave_speed(), cs = mat.s_wave_speed();
+
+    const dealii::QGauss<1>              face_quadrature(2);
+    dealii::FEFaceValues<2>              fe_face(*body.mapping,
+                                    *body.fe,
+                                    face_quadrature,
+                                    dealii::update_values |
+                                      dealii::update_JxW_values |
+                                      dealii::update_normal_vectors);
+    const auto                          &fe = *body.fe;
+    std::map<unsigned int, NodalDamping> at_node;
+    unsigned int                         n_faces = 0;
+    for (const auto &cell : body.dof_handler.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        {
+          if (!cell->at_boundary(f))
+            continue;
+          const auto face = cell->face(f);
+          const auto key =
+            std::minmax(body.vertex_point[face->vertex_index(0)],
+                        body.vertex_point[face->vertex_index(1)]);
+          if (segments.count(key) == 0)
+            continue;
+          ++n_faces;
+          length_ += face->measure();
+          fe_face.reinit(cell, f);
+          const auto &cn = body.cell_nodes[cell->active_cell_index()];
+          for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+            {
+              const auto   n = fe_face.normal_vector(q);
+              const double w = rho * fe_face.JxW(q);
+              // rho (c_p n n + c_s (I - n n)) per unit length.
+              const double dxx = cs + (cp - cs) * n[0] * n[0];
+              const double dxy = (cp - cs) * n[0] * n[1];
+              const double dyy = cs + (cp - cs) * n[1] * n[1];
+              for (unsigned int k = 0; k < cn.size(); ++k)
+                {
+                  const double N = fe_face.shape_value_component(
+                    fe.component_to_system_index(0, k), q, 0);
+                  if (N == 0)
+                    continue;
+                  const unsigned int node = body.first_node + cn[k];
+                  auto &d = at_node.emplace(node, NodalDamping{node, 0, 0, 0})
+                              .first->second;
+                  // Row-sum lumping of the consistent face matrix: the
+                  // shape functions sum to one on the face.
+                  d.cxx += w * N * dxx;
+                  d.cxy += w * N * dxy;
+                  d.cyy += w * N * dyy;
+                }
+            }
+        }
+
+    auto index = [this](std::shared_ptr<const TimeHistory> h) {
+      if (!h)
+        return -1;
+      histories.push_back(std::move(h));
+      return int(histories.size() - 1);
+    };
+    const int ix = index(vx_in), iy = index(vy_in);
+    has_incident = has_incident || ix >= 0 || iy >= 0;
+    for (const auto &[node, d] : at_node)
+      {
+        damping_.push_back(d);
+        hx.push_back(ix);
+        hy.push_back(iy);
+      }
+    return n_faces;
+  }
+
+  void
+  AbsorbingBoundary::add_forces(NodalState &s, const double dt)
+  {
+    if (!has_incident)
+      return;
+    auto &v = v_in;
+    v.resize(histories.size());
+    for (std::size_t k = 0; k < histories.size(); ++k)
+      v[k] = histories[k]->value(s.time);
+    const std::size_t n = damping_.size();
+    fx_in.resize(n);
+    fy_in.resize(n);
+    vx_before.resize(n);
+    vy_before.resize(n);
+    step_dt = dt;
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        const auto  &d  = damping_[k];
+        const double ux = hx[k] >= 0 ? v[hx[k]] : 0.;
+        const double uy = hy[k] >= 0 ? v[hy[k]] : 0.;
+        fx_in[k]        = 2 * (d.cxx * ux + d.cxy * uy);
+        fy_in[k]        = 2 * (d.cxy * ux + d.cyy * uy);
+        s.fx[d.node] += fx_in[k];
+        s.fy[d.node] += fy_in[k];
+        vx_before[k] = s.vx[d.node];
+        vy_before[k] = s.vy[d.node];
+      }
+  }
+
+  void
+  AbsorbingBoundary::end_step(const NodalState &s)
+  {
+    if (!has_incident)
+      return;
+    // Work of f(n) over the step: f(n) . (v(n-1/2) + v(n+1/2))/2 dt.
+    double W = 0;
+    for (std::size_t k = 0; k < damping_.size(); ++k)
+      {
+        const unsigned int i = damping_[k].node;
+        W += fx_in[k] * 0.5 * (vx_before[k] + s.vx[i]) +
+             fy_in[k] * 0.5 * (vy_before[k] + s.vy[i]);
+      }
+    incident_work += W * step_dt;
+  }
+
+  void
+  AbsorbingBoundary::energy(const NodalState &,
+                            std::vector<EnergyTerm> &terms) const
+  {
+    terms.push_back({"absorbing boundaries", absorbed, EnergyTerm::dissipated});
+    if (has_incident)
+      terms.push_back({"incident wave work", incident_work, EnergyTerm::work});
+  }
+
+  void
+  AbsorbingBoundary::nodal_damping(std::vector<NodalDamping> &damping) const
+  {
+    damping.insert(damping.end(), damping_.begin(), damping_.end());
+  }
+
+  void
+  AbsorbingBoundary::add_damping_dissipation(const double energy)
+  {
+    absorbed += energy;
+  }
+} // namespace fdem
