@@ -129,6 +129,72 @@ namespace fdem
   }
 
   void
+  KinematicConstraints::tie(const std::vector<unsigned int> &nodes)
+  {
+    if (nodes.size() < 2)
+      return;
+    int group = -1;
+    for (const unsigned int n : nodes)
+      if (n < tie_of_node.size() && tie_of_node[n] >= 0)
+        {
+          const int g = tie_of_node[n];
+          if (group < 0)
+            group = g;
+          else if (g != group)
+            {
+              // Merge group g into group.
+              for (const unsigned int m : ties[g])
+                {
+                  tie_of_node[m] = group;
+                  ties[group].push_back(m);
+                }
+              ties[g].clear();
+            }
+        }
+    if (group < 0)
+      {
+        group = ties.size();
+        ties.emplace_back();
+      }
+    for (const unsigned int n : nodes)
+      {
+        if (n >= tie_of_node.size())
+          tie_of_node.resize(n + 1, -1);
+        if (tie_of_node[n] != group)
+          {
+            tie_of_node[n] = group;
+            ties[group].push_back(n);
+          }
+      }
+  }
+
+  unsigned int
+  KinematicConstraints::n_ties() const
+  {
+    unsigned int n = 0;
+    for (const auto &g : ties)
+      n += !g.empty();
+    return n;
+  }
+
+  void
+  KinematicConstraints::follow_constrained(std::vector<double> &ux,
+                                           std::vector<double> &uy) const
+  {
+    for (const auto &g : ties)
+      for (const unsigned int n : g)
+        if (is_constrained(n))
+          {
+            for (const unsigned int m : g)
+              {
+                ux[m] = ux[n];
+                uy[m] = uy[n];
+              }
+            break;
+          }
+  }
+
+  void
   KinematicConstraints::save_velocities(const NodalState &s)
   {
     vx_before.resize(entries_.size());
@@ -145,6 +211,21 @@ namespace fdem
   {
     for (auto &f : expressions->functions)
       f->set_time(t);
+    for (const auto &g : ties)
+      {
+        double m = 0, px = 0, py = 0;
+        for (const unsigned int n : g)
+          {
+            m += s.mass[n];
+            px += s.mass[n] * s.vx[n];
+            py += s.mass[n] * s.vy[n];
+          }
+        for (const unsigned int n : g)
+          {
+            s.vx[n] = px / m;
+            s.vy[n] = py / m;
+          }
+      }
     double W = 0;
     for (std::size_t k = 0; k < entries_.size(); ++k)
       {
@@ -187,12 +268,27 @@ namespace fdem
         s.vy[i] = py;
       }
     work_ += W;
+    follow_constrained(s.vx, s.vy);
   }
 
   void
   KinematicConstraints::zero_constrained(std::vector<double> &ux,
                                          std::vector<double> &uy) const
   {
+    for (const auto &g : ties)
+      {
+        double mx = 0, my = 0;
+        for (const unsigned int n : g)
+          {
+            mx += ux[n];
+            my += uy[n];
+          }
+        for (const unsigned int n : g)
+          {
+            ux[n] = mx / g.size();
+            uy[n] = my / g.size();
+          }
+      }
     for (const auto &e : entries_)
       {
         const unsigned int i = e.node;
@@ -212,5 +308,6 @@ namespace fdem
               uy[i] = 0;
           }
       }
+    follow_constrained(ux, uy);
   }
 } // namespace fdem

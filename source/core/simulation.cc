@@ -22,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace fdem
@@ -223,6 +224,38 @@ namespace fdem
             if (n_faces == 0)
               throw InputError(prm.file + ": absorbing boundary '" + bc.name +
                                "' has no segment on the boundary of a body");
+            continue;
+          }
+        if (bc.type == BoundaryParameters::Type::tied)
+          {
+            // All nodes of all bodies at each point of the line.
+            std::map<unsigned int, std::vector<unsigned int>> at_point;
+            for (const auto &b : bodies)
+              {
+                std::vector<std::vector<unsigned int>> at_vertex(
+                  b->triangulation.n_vertices());
+                for (unsigned int k = 0; k < b->n_nodes; ++k)
+                  at_vertex[b->node_vertex[k]].push_back(b->first_node + k);
+                for (const auto &seg : line->cells)
+                  for (const unsigned int p : seg)
+                    if (b->point_vertex[p] !=
+                        dealii::numbers::invalid_unsigned_int)
+                      for (const unsigned int node :
+                           at_vertex[b->point_vertex[p]])
+                        at_point[p].push_back(node);
+              }
+            unsigned int n_tied = 0;
+            for (auto &[p, nodes] : at_point)
+              {
+                std::sort(nodes.begin(), nodes.end());
+                nodes.erase(std::unique(nodes.begin(), nodes.end()),
+                            nodes.end());
+                n_tied += nodes.size() > 1;
+                constraints.tie(nodes);
+              }
+            if (n_tied == 0)
+              throw InputError(prm.file + ": tied boundary '" + bc.name +
+                               "' has no point shared by two nodes");
             continue;
           }
         for (const auto &b : bodies)

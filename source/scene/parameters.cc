@@ -334,14 +334,16 @@ namespace fdem
   {
     prm.declare_entry("Type",
                       "free",
-                      Selection("free|fixed|roller|velocity|absorbing"),
+                      Selection("free|fixed|roller|velocity|absorbing|tied"),
                       "free: no condition; fixed: both displacement "
                       "components held; roller: the normal component held; "
                       "velocity: the components chosen below follow the "
                       "given velocity (a seismic source on a line, or a "
                       "rigid base motion); absorbing: Lysmer-Kuhlemeyer "
                       "dashpots, and with a ground motion the incident wave "
-                      "of a compliant base.");
+                      "of a compliant base; tied: the nodes of all bodies at "
+                      "a point of this line move as one (bodies glued "
+                      "along the line, e.g. a slope on its base region).");
     prm.declare_entry("Velocity x",
                       "0",
                       dealii::Patterns::Anything(),
@@ -375,6 +377,7 @@ namespace fdem
                           t == "roller"    ? Type::roller :
                           t == "velocity"  ? Type::velocity :
                           t == "absorbing" ? Type::absorbing :
+                          t == "tied"      ? Type::tied :
                                              Type::free;
     velocity_x          = prm.get("Velocity x");
     velocity_y          = prm.get("Velocity y");

@@ -46,6 +46,19 @@ namespace fdem
               std::shared_ptr<const TimeHistory> vx,
               std::shared_ptr<const TimeHistory> vy);
 
+    // Ties nodes (of different bodies at one point of a line) so that they
+    // move as one: after each update they all take the mass-weighted mean of
+    // their free velocities, which is the update of a single node carrying
+    // their summed mass and force, so momentum is kept and the tie does no
+    // work. A node in two ties joins them. A tie with a constrained node
+    // follows that node.
+    void
+    tie(const std::vector<unsigned int> &nodes);
+
+    // Number of tie groups.
+    unsigned int
+    n_ties() const;
+
     // Remembers the velocities of the constrained nodes before an update.
     void
     save_velocities(const NodalState &s);
@@ -57,7 +70,7 @@ namespace fdem
     apply(NodalState &s, double t);
 
     // Zeroes the constrained components of a nodal vector (forces or
-    // displacement increments).
+    // displacement increments) and gives tied nodes their mean.
     void
     zero_constrained(std::vector<double> &ux, std::vector<double> &uy) const;
 
@@ -110,6 +123,13 @@ namespace fdem
     struct Expressions;
     std::unique_ptr<Expressions>                    expressions;
     std::vector<std::shared_ptr<const TimeHistory>> histories;
+    // Tie groups (empty when merged into another) and the group of a node.
+    std::vector<std::vector<unsigned int>> ties;
+    std::vector<int>                       tie_of_node;
+    // Gives every node of a tie the velocity of its constrained member, if
+    // it has one.
+    void
+    follow_constrained(std::vector<double> &ux, std::vector<double> &uy) const;
     double                                          work_ = 0;
   };
 } // namespace fdem

@@ -112,7 +112,8 @@ namespace fdem
       fixed,
       roller,
       velocity,
-      absorbing
+      absorbing,
+      tied
     };
     std::string name;
     Type        type;
