@@ -245,6 +245,12 @@ namespace fdem
                 break;
               }
               case 2: {
+                if (at_rest)
+                  {
+                    px = e.holds_x() ? 0. : wx;
+                    py = e.holds_y() ? 0. : wy;
+                    break;
+                  }
                 const dealii::Point<2> p(s.x[i], s.y[i]);
                 if (e.hx >= 0)
                   px = histories[e.hx]->value(t);

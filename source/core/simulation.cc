@@ -315,10 +315,14 @@ namespace fdem
                       std::hypot(gravity.weight_x()[i], gravity.weight_y()[i]));
     if (wmax == 0)
       return;
+    // The model settles under its initial loads: prescribed velocities
+    // held at zero and time-dependent loads (an incident wave) at t = 0.
     integrator.local_damping = ip.relaxation_damping;
+    constraints.set_at_rest(true);
     std::vector<double> rx, ry;
     for (unsigned long k = 0; k < ip.max_relaxation_steps; ++k)
       {
+        s.time = 0;
         integrator.step(s, dt);
         if (k % 10 == 0)
           {
@@ -333,6 +337,7 @@ namespace fdem
           }
       }
     integrator.local_damping = 0;
+    constraints.set_at_rest(false);
     std::fill(s.vx.begin(), s.vx.end(), 0.);
     std::fill(s.vy.begin(), s.vy.end(), 0.);
     s.time = 0;

@@ -285,9 +285,10 @@ namespace fdem
       "1",
       Double(1, 1e6),
       "Makes the body a base region (Lisjak & Grasselli 2011, sec. 3.2) "
-      "when > 1: density and Young's modulus are multiplied by this factor, "
-      "so the wave speeds stay and the impedance rho c grows by it, and "
-      "gravity is zero in the body whatever its Gravity factor [-].");
+      "when > 1: density, Young's modulus and viscosity are multiplied by "
+      "this factor, so the wave speeds stay and the impedance rho c grows "
+      "by it, and gravity is zero in the body whatever its Gravity factor "
+      "[-].");
     prm.declare_entry("Bond penalty factor",
                       "50",
                       Double(1),
@@ -323,8 +324,11 @@ namespace fdem
                        prm.get("Young modulus"));
     if (base_region_factor > 1)
       {
+        // The equations of motion of the base are multiplied by the
+        // factor: the same waves, a larger impedance.
         material.density *= base_region_factor;
         material.youngs_modulus *= base_region_factor;
+        material.viscosity *= base_region_factor;
         gravity_factor = 0;
       }
   }

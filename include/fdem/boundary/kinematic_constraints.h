@@ -59,6 +59,14 @@ namespace fdem
     unsigned int
     n_ties() const;
 
+    // While at rest, prescribed velocity components are held at zero (the
+    // seismic input is off): used to settle a model before time zero.
+    void
+    set_at_rest(const bool rest)
+    {
+      at_rest = rest;
+    }
+
     // Remembers the velocities of the constrained nodes before an update.
     void
     save_velocities(const NodalState &s);
@@ -130,7 +138,8 @@ namespace fdem
     // it has one.
     void
     follow_constrained(std::vector<double> &ux, std::vector<double> &uy) const;
-    double                                          work_ = 0;
+    double work_   = 0;
+    bool   at_rest = false;
   };
 } // namespace fdem
 

@@ -80,9 +80,10 @@ namespace fdem
     Kind               kind;
     MaterialParameters material;
     double             gravity_factor;
-    // Base region (Lisjak & Grasselli 2011, sec. 3.2): density and E are
-    // multiplied by this factor (material holds the scaled values, so wave
-    // speeds stay and the impedance rho c grows by it) and gravity is zero.
+    // Base region (Lisjak & Grasselli 2011, sec. 3.2): density, E and
+    // viscosity are multiplied by this factor (material holds the scaled
+    // values, so wave speeds stay and the impedance rho c grows by it) and
+    // gravity is zero (gravity_factor is set to 0).
     double                base_region_factor;
     double                bond_penalty_factor;
     std::array<double, 2> initial_velocity;
