@@ -7,7 +7,8 @@
 // and the down-going reflection leaves through the base, after which the
 // column is at rest. Checked: the peak surface velocity against 2 V (3 %),
 // the delay of the pulse's centroid against H/c_s (2 %) and the energy
-// after the wave has left against the peak energy (1 %). The surface
+// after the wave has left against the peak energy (1 %), and the energy
+// balance (absorbed energy and incident work included). The surface
 // velocity and the analytic one go to column_surface_velocity.csv
 // (tools/plot_column_surface_velocity.py makes the chart).
 #include <fdem/core/simulation.h>
@@ -86,4 +87,8 @@ main(int argc, char **argv)
   log.check_below("energy after the wave has left / peak energy",
                   E_end / E_peak,
                   0.01);
+  // kinetic + elastic + absorbed - incident work stays at its start value.
+  log.check_below("energy balance error with dashpots and incident wave",
+                  sim.energy_balance_error(),
+                  1e-3);
 }

@@ -4,7 +4,8 @@
 // integrated with baseline correction) in x and an expression in y, in a
 // block with absorbing sides and base. The node's half-step velocity must
 // be the history at the half step to round-off, for every step; a probe at
-// the same point reports it in probes.csv.
+// the same point reports it in probes.csv. Then the same for a line of
+// nodes (the base moving with a CSV velocity record, a rigid base motion).
 #include <fdem/boundary/time_history.h>
 #include <fdem/core/simulation.h>
 
@@ -106,4 +107,49 @@ main(int argc, char **argv)
                   "relative to the peak",
                   perr,
                   1e-7);
+
+  // A line of nodes (the base, a rigid base motion): vx from a CSV velocity
+  // record in cm/s, vy held at zero by the Velocity y expression.
+  fdem_test::write_text("pulse.csv",
+                        "# t [s], v [cm/s]\ntime,velocity\n0,0\n0.1,12\n"
+                        "0.25,-7\n0.4,3\n0.6,0\n");
+  const std::string line_prm =
+    "subsection Scene\n set Mesh file = block.geo\n set Gravity = 0, 0\n"
+    "end\n"
+    "subsection Bodies\n set Names = rock\nend\n"
+    "subsection Body rock\n set Density = 2700\n set Young modulus = 1e9\n"
+    "end\n"
+    "subsection Boundaries\n set Names = bottom, left, right\nend\n"
+    "subsection Boundary bottom\n set Type = velocity\n"
+    " subsection Ground motion x\n  set Type = CSV\n  set File = pulse.csv\n"
+    "  set Units = cm/s\n end\nend\n"
+    "subsection Boundary left\n set Type = absorbing\nend\n"
+    "subsection Boundary right\n set Type = absorbing\nend\n"
+    "subsection Initial state\n set Static solve = false\nend\n";
+  fdem::Simulation base(fdem::Parameters::from_string(line_prm, "."));
+  base.initialize();
+  const auto pulse =
+    fdem::TimeHistory::from_csv_file("pulse.csv",
+                                     1.0,
+                                     fdem::Units::centimeter_per_second);
+  const auto  &sb      = base.state();
+  double       lerr    = 0;
+  unsigned int on_line = 0;
+  for (std::size_t i = 0; i < sb.n_nodes(); ++i)
+    on_line += std::abs(sb.Y[i]) < 1e-9;
+  const unsigned long nb = std::ceil(1 / base.time_step());
+  for (unsigned long k = 0; k < nb; ++k)
+    {
+      base.advance(1);
+      const double t = sb.time - 0.5 * base.time_step();
+      for (std::size_t i = 0; i < sb.n_nodes(); ++i)
+        if (std::abs(sb.Y[i]) < 1e-9)
+          lerr = std::max(
+            {lerr, std::abs(sb.vx[i] - pulse.value(t)), std::abs(sb.vy[i])});
+    }
+  log.check_true("the base line has 9 nodes", on_line == 9);
+  log.check_below("largest difference of the base nodes' velocity to the CSV "
+                  "record over 1 s, relative to its peak",
+                  lerr / 0.12,
+                  1e-12);
 }
