@@ -20,7 +20,7 @@ namespace fdem
     // The line's segments as pairs of scene mesh points.
     std::set<std::pair<unsigned int, unsigned int>> segments;
     for (const auto &seg : line.cells)
-      segments.insert(std::minmax(seg[0], seg[1]));
+      segments.insert({std::min(seg[0], seg[1]), std::max(seg[0], seg[1])});
 
     const auto  &mat = body.parameters.material;
     const double rho = mat.density;
@@ -41,14 +41,14 @@ namespace fdem
         {
           if (!cell->at_boundary(f))
             continue;
-          const auto face = cell->face(f);
-          const auto key =
-            std::minmax(body.vertex_point[face->vertex_index(0)],
-                        body.vertex_point[face->vertex_index(1)]);
+          const auto         face = cell->face(f);
+          const unsigned int p0   = body.vertex_point[face->vertex_index(0)];
+          const unsigned int p1   = body.vertex_point[face->vertex_index(1)];
+          const std::pair<unsigned int, unsigned int> key(std::min(p0, p1),
+                                                          std::max(p0, p1));
           if (segments.count(key) == 0)
             continue;
           ++n_faces;
-          length_ += face->measure();
           fe_face.reinit(cell, f);
           const auto &cn = body.cell_nodes[cell->active_cell_index()];
           for (unsigned int q = 0; q < face_quadrature.size(); ++q)

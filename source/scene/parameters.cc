@@ -396,6 +396,13 @@ namespace fdem
                          t +
                          ": expected Type velocity (prescribed motion) "
                          "or absorbing (incident wave)");
+    if (type == Type::velocity)
+      for (unsigned int d = 0; d < 2; ++d)
+        if (ground_motion[d].given && !(d == 0 ? constrain_x : constrain_y))
+          throw InputError(where + "'Ground motion " + "xy"[d] +
+                           "' is given but 'Constrain " + "xy"[d] +
+                           "' is false: expected it true to prescribe that "
+                           "component");
   }
 
   void

@@ -59,13 +59,7 @@ namespace fdem
     void
     add_damping_dissipation(double energy) override;
 
-    // Total length of the faces [m].
-    double
-    length() const
-    {
-      return length_;
-    }
-
+    // Whether any face was added.
     bool
     empty() const
     {
@@ -87,7 +81,6 @@ namespace fdem
 
     double absorbed      = 0;
     double incident_work = 0;
-    double length_       = 0;
   };
 } // namespace fdem
 
