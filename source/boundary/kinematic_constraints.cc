@@ -281,20 +281,6 @@ namespace fdem
   KinematicConstraints::zero_constrained(std::vector<double> &ux,
                                          std::vector<double> &uy) const
   {
-    for (const auto &g : ties)
-      {
-        double mx = 0, my = 0;
-        for (const unsigned int n : g)
-          {
-            mx += ux[n];
-            my += uy[n];
-          }
-        for (const unsigned int n : g)
-          {
-            ux[n] = mx / g.size();
-            uy[n] = my / g.size();
-          }
-      }
     for (const auto &e : entries_)
       {
         const unsigned int i = e.node;
@@ -314,6 +300,27 @@ namespace fdem
               uy[i] = 0;
           }
       }
+  }
+
+  void
+  KinematicConstraints::project(std::vector<double> &ux,
+                                std::vector<double> &uy) const
+  {
+    for (const auto &g : ties)
+      {
+        double mx = 0, my = 0;
+        for (const unsigned int n : g)
+          {
+            mx += ux[n];
+            my += uy[n];
+          }
+        for (const unsigned int n : g)
+          {
+            ux[n] = mx / g.size();
+            uy[n] = my / g.size();
+          }
+      }
+    zero_constrained(ux, uy);
     follow_constrained(ux, uy);
   }
 } // namespace fdem

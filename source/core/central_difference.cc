@@ -190,7 +190,7 @@ namespace fdem
     for (unsigned int it = 0; it < iterations; ++it)
       {
         if (constraints)
-          constraints->zero_constrained(wx, wy);
+          constraints->project(wx, wy);
         double wmax = 0;
         for (std::size_t i = 0; i < n; ++i)
           wmax = std::max({wmax, std::abs(wx[i]), std::abs(wy[i])});

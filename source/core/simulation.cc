@@ -328,7 +328,7 @@ namespace fdem
           {
             rx = s.fx;
             ry = s.fy;
-            constraints.zero_constrained(rx, ry);
+            constraints.project(rx, ry);
             double rmax = 0;
             for (std::size_t i = 0; i < s.n_nodes(); ++i)
               rmax = std::max(rmax, std::hypot(rx[i], ry[i]));

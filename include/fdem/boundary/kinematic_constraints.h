@@ -78,9 +78,17 @@ namespace fdem
     apply(NodalState &s, double t);
 
     // Zeroes the constrained components of a nodal vector (forces or
-    // displacement increments) and gives tied nodes their mean.
+    // displacement increments); ties are left alone (each body's own
+    // residual, as the static solve of one body needs).
     void
     zero_constrained(std::vector<double> &ux, std::vector<double> &uy) const;
+
+    // Projects a nodal vector onto the motions the constraints allow: tied
+    // nodes get their mean, then constrained components are zeroed and
+    // ties follow their constrained member (a displacement direction of
+    // the whole scene, or its unbalanced forces).
+    void
+    project(std::vector<double> &ux, std::vector<double> &uy) const;
 
     // Work done by the reactions so far [J/m].
     double
