@@ -122,15 +122,15 @@ namespace fdem
         std::vector<double> dissipated(contributors.size(), 0.);
         for (const auto &p : damping_parts)
           {
-            const unsigned int i   = damped[p.damped_index].node;
-            const unsigned int k   = p.damped_index;
-            const double       fx_ = 0.5 * (vm[2 * k] + vf[2 * k]),
-                         fy_       = 0.5 * (vm[2 * k + 1] + vf[2 * k + 1]);
-            const double ux        = 0.5 * (vm[2 * k] + vx[i]),
-                         uy        = 0.5 * (vm[2 * k + 1] + vy[i]);
-            dissipated[p.contributor] +=
-              dt * ((p.cxx * fx_ + p.cxy * fy_) * ux +
-                    (p.cxy * fx_ + p.cyy * fy_) * uy);
+            const unsigned int i = damped[p.damped_index].node;
+            const unsigned int k = p.damped_index;
+            // Velocity in the damping force, and mean velocity taken.
+            const double wx = 0.5 * (vm[2 * k] + vf[2 * k]);
+            const double wy = 0.5 * (vm[2 * k + 1] + vf[2 * k + 1]);
+            const double ux = 0.5 * (vm[2 * k] + vx[i]);
+            const double uy = 0.5 * (vm[2 * k + 1] + vy[i]);
+            dissipated[p.contributor] += dt * ((p.cxx * wx + p.cxy * wy) * ux +
+                                               (p.cxy * wx + p.cyy * wy) * uy);
           }
         for (unsigned int c = 0; c < contributors.size(); ++c)
           if (dissipated[c] != 0)
