@@ -29,7 +29,7 @@ namespace fdem
     if (index_of_node[node] < 0)
       {
         index_of_node[node] = entries_.size();
-        entries_.push_back({node, 3, 0, 0, -1, -1});
+        entries_.push_back({node, 3, 0, 0, -1, -1, -1, -1});
       }
     return entries_[index_of_node[node]];
   }
@@ -107,6 +107,96 @@ namespace fdem
   }
 
   void
+  KinematicConstraints::prescribe(const unsigned int                 node,
+                                  std::shared_ptr<const TimeHistory> vx,
+                                  std::shared_ptr<const TimeHistory> vy)
+  {
+    auto index = [this](std::shared_ptr<const TimeHistory> h) {
+      for (std::size_t k = 0; k < histories.size(); ++k)
+        if (histories[k] == h)
+          return int(k);
+      histories.push_back(std::move(h));
+      return int(histories.size() - 1);
+    };
+    auto &e = entry(node);
+    if (e.kind != 2)
+      {
+        e.kind = 2;
+        e.fx = e.fy = -1;
+      }
+    if (vx)
+      e.hx = index(vx);
+    if (vy)
+      e.hy = index(vy);
+  }
+
+  void
+  KinematicConstraints::tie(const std::vector<unsigned int> &nodes)
+  {
+    if (nodes.size() < 2)
+      return;
+    int group = -1;
+    for (const unsigned int n : nodes)
+      if (n < tie_of_node.size() && tie_of_node[n] >= 0)
+        {
+          const int g = tie_of_node[n];
+          if (group < 0)
+            group = g;
+          else if (g != group)
+            {
+              // Merge group g into group.
+              for (const unsigned int m : ties[g])
+                {
+                  tie_of_node[m] = group;
+                  ties[group].push_back(m);
+                }
+              ties[g].clear();
+            }
+        }
+    if (group < 0)
+      {
+        group = ties.size();
+        ties.emplace_back();
+      }
+    for (const unsigned int n : nodes)
+      {
+        if (n >= tie_of_node.size())
+          tie_of_node.resize(n + 1, -1);
+        if (tie_of_node[n] != group)
+          {
+            tie_of_node[n] = group;
+            ties[group].push_back(n);
+          }
+      }
+  }
+
+  unsigned int
+  KinematicConstraints::n_ties() const
+  {
+    unsigned int n = 0;
+    for (const auto &g : ties)
+      n += !g.empty();
+    return n;
+  }
+
+  void
+  KinematicConstraints::follow_constrained(std::vector<double> &ux,
+                                           std::vector<double> &uy) const
+  {
+    for (const auto &g : ties)
+      for (const unsigned int n : g)
+        if (is_constrained(n))
+          {
+            for (const unsigned int m : g)
+              {
+                ux[m] = ux[n];
+                uy[m] = uy[n];
+              }
+            break;
+          }
+  }
+
+  void
   KinematicConstraints::save_velocities(const NodalState &s)
   {
     vx_before.resize(entries_.size());
@@ -123,6 +213,21 @@ namespace fdem
   {
     for (auto &f : expressions->functions)
       f->set_time(t);
+    for (const auto &g : ties)
+      {
+        double m = 0, px = 0, py = 0;
+        for (const unsigned int n : g)
+          {
+            m += s.mass[n];
+            px += s.mass[n] * s.vx[n];
+            py += s.mass[n] * s.vy[n];
+          }
+        for (const unsigned int n : g)
+          {
+            s.vx[n] = px / m;
+            s.vy[n] = py / m;
+          }
+      }
     double W = 0;
     for (std::size_t k = 0; k < entries_.size(); ++k)
       {
@@ -142,10 +247,20 @@ namespace fdem
                 break;
               }
               case 2: {
+                if (at_rest)
+                  {
+                    px = e.holds_x() ? 0. : wx;
+                    py = e.holds_y() ? 0. : wy;
+                    break;
+                  }
                 const dealii::Point<2> p(s.x[i], s.y[i]);
-                if (e.fx >= 0)
+                if (e.hx >= 0)
+                  px = histories[e.hx]->value(t);
+                else if (e.fx >= 0)
                   px = expressions->functions[e.fx]->value(p);
-                if (e.fy >= 0)
+                if (e.hy >= 0)
+                  py = histories[e.hy]->value(t);
+                else if (e.fy >= 0)
                   py = expressions->functions[e.fy]->value(p);
                 break;
               }
@@ -161,6 +276,7 @@ namespace fdem
         s.vy[i] = py;
       }
     work_ += W;
+    follow_constrained(s.vx, s.vy);
   }
 
   void
@@ -180,11 +296,33 @@ namespace fdem
           }
         else if (e.kind == 2)
           {
-            if (e.fx >= 0)
+            if (e.holds_x())
               ux[i] = 0;
-            if (e.fy >= 0)
+            if (e.holds_y())
               uy[i] = 0;
           }
       }
+  }
+
+  void
+  KinematicConstraints::project(std::vector<double> &ux,
+                                std::vector<double> &uy) const
+  {
+    for (const auto &g : ties)
+      {
+        double mx = 0, my = 0;
+        for (const unsigned int n : g)
+          {
+            mx += ux[n];
+            my += uy[n];
+          }
+        for (const unsigned int n : g)
+          {
+            ux[n] = mx / g.size();
+            uy[n] = my / g.size();
+          }
+      }
+    zero_constrained(ux, uy);
+    follow_constrained(ux, uy);
   }
 } // namespace fdem

@@ -1,6 +1,7 @@
 #ifndef fdem_boundary_kinematic_constraints_h
 #define fdem_boundary_kinematic_constraints_h
 
+#include <fdem/boundary/time_history.h>
 #include <fdem/core/nodal_state.h>
 
 #include <memory>
@@ -11,7 +12,10 @@ namespace fdem
 {
   // Prescribed motion of nodes: fixed (both components at rest), roller (the
   // component along a normal at rest) and prescribed velocity components
-  // given as expressions of t, x, y. Applied to the half-step velocities of
+  // given as expressions of t, x, y or as time histories (records, with
+  // accelerations integrated and baseline corrected by TimeHistory): the
+  // seismic source at nodes of Lisjak & Grasselli (2011, sec. 3.2) and the
+  // rigid base motion. Applied to the half-step velocities of
   // the central difference scheme after each update; the reaction forces'
   // work is accumulated for the energy balance.
   class KinematicConstraints
@@ -34,6 +38,35 @@ namespace fdem
               bool               constrain_x,
               bool               constrain_y);
 
+    // Prescribes velocity components of a node by time histories v(t)
+    // [m/s]; a null history leaves that component as it was (free, or
+    // prescribed by an expression).
+    void
+    prescribe(unsigned int                       node,
+              std::shared_ptr<const TimeHistory> vx,
+              std::shared_ptr<const TimeHistory> vy);
+
+    // Ties nodes (of different bodies at one point of a line) so that they
+    // move as one: after each update they all take the mass-weighted mean of
+    // their free velocities, which is the update of a single node carrying
+    // their summed mass and force, so momentum is kept and the tie does no
+    // work. A node in two ties joins them. A tie with a constrained node
+    // follows that node.
+    void
+    tie(const std::vector<unsigned int> &nodes);
+
+    // Number of tie groups.
+    unsigned int
+    n_ties() const;
+
+    // While at rest, prescribed velocity components are held at zero (the
+    // seismic input is off): used to settle a model before time zero.
+    void
+    set_at_rest(const bool rest)
+    {
+      at_rest = rest;
+    }
+
     // Remembers the velocities of the constrained nodes before an update.
     void
     save_velocities(const NodalState &s);
@@ -45,9 +78,17 @@ namespace fdem
     apply(NodalState &s, double t);
 
     // Zeroes the constrained components of a nodal vector (forces or
-    // displacement increments).
+    // displacement increments); ties are left alone (each body's own
+    // residual, as the static solve of one body needs).
     void
     zero_constrained(std::vector<double> &ux, std::vector<double> &uy) const;
+
+    // Projects a nodal vector onto the motions the constraints allow: tied
+    // nodes get their mean, then constrained components are zeroed and
+    // ties follow their constrained member (a displacement direction of
+    // the whole scene, or its unbalanced forces).
+    void
+    project(std::vector<double> &ux, std::vector<double> &uy) const;
 
     // Work done by the reactions so far [J/m].
     double
@@ -63,7 +104,19 @@ namespace fdem
       // prescribed components.
       unsigned int kind;
       double       nx, ny;
-      int          fx, fy; // expression index per component, -1 if free
+      int          fx, fy; // expression index per component, -1 if none
+      int          hx, hy; // history index per component, -1 if none
+      // For kind 2: whether the x (y) component is prescribed.
+      bool
+      holds_x() const
+      {
+        return fx >= 0 || hx >= 0;
+      }
+      bool
+      holds_y() const
+      {
+        return fy >= 0 || hy >= 0;
+      }
     };
     const std::vector<Entry> &
     entries() const
@@ -84,8 +137,17 @@ namespace fdem
     std::vector<double> vx_before, vy_before;
     std::vector<int>    index_of_node;
     struct Expressions;
-    std::unique_ptr<Expressions> expressions;
-    double                       work_ = 0;
+    std::unique_ptr<Expressions>                    expressions;
+    std::vector<std::shared_ptr<const TimeHistory>> histories;
+    // Tie groups (empty when merged into another) and the group of a node.
+    std::vector<std::vector<unsigned int>> ties;
+    std::vector<int>                       tie_of_node;
+    // Gives every node of a tie the velocity of its constrained member, if
+    // it has one.
+    void
+    follow_constrained(std::vector<double> &ux, std::vector<double> &uy) const;
+    double work_   = 0;
+    bool   at_rest = false;
   };
 } // namespace fdem
 
