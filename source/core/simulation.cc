@@ -5,10 +5,12 @@
 #include <fdem/core/central_difference.h>
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
+#include <fdem/discrete/fragments.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
 #include <fdem/fe/geostatic_solver.h>
 #include <fdem/fe/gravity.h>
+#include <fdem/io/crack_writer.h>
 #include <fdem/io/energy_log.h>
 #include <fdem/io/snapshot_writer.h>
 #include <fdem/scene/mesh_reader.h>
@@ -32,6 +34,7 @@ namespace fdem
     NodalState                         s;
     ContinuumForces                    continuum;
     CohesiveInterfaces                 interfaces;
+    Fragments                          fragments;
     Gravity                            gravity;
     KinematicConstraints               constraints;
     CentralDifference                  integrator;
@@ -101,7 +104,9 @@ namespace fdem
         continuum.add_body(*b, s.mass);
         if (b->discontinuous)
           interfaces.add_body(*b);
+        fragments.add_body(*b);
       }
+    fragments.update(interfaces);
     for (std::size_t i = 0; i < s.n_nodes(); ++i)
       s.inv_mass[i] = 1. / s.mass[i];
     for (const auto &b : bodies)
@@ -329,20 +334,37 @@ namespace fdem
     std::vector<const Body *> bodies;
     for (const auto &b : m.bodies)
       bodies.push_back(b.get());
-    SnapshotWriter snapshots(dir);
-    EnergyLog      energy_log(dir + "/energy.csv");
+    SnapshotWriter      snapshots(dir);
+    CrackWriter         crack_writer(dir);
+    EnergyLog           energy_log(dir + "/energy.csv");
+    FragmentLog         fragment_log(dir + "/fragments.csv");
+    std::vector<double> body_masses;
+    for (unsigned int b = 0; b < m.bodies.size(); ++b)
+      body_masses.push_back(lumped_mass(b));
 
     const double t_end        = m.prm.time.end_time;
     const auto   max_steps    = m.prm.time.max_steps;
     auto         write_energy = [&]() {
       std::vector<EnergyTerm> terms;
       m.total_energy(terms);
-      const double err = energy_balance_error();
+      const double                                err = energy_balance_error();
+      std::vector<std::pair<std::string, double>> series;
+      for (const auto *c : m.integrator.contributors)
+        c->series(series);
       energy_log.write(
-        s.time, s.step, m.integrator.kinetic_energy(s), terms, err);
+        s.time, s.step, m.integrator.kinetic_energy(s), terms, err, series);
+      m.fragments.update(m.interfaces);
+      fragment_log.write(s.time, s.step, m.fragments.compute(s), body_masses);
+    };
+    auto write_snapshot = [&]() {
+      m.fragments.update(m.interfaces);
+      snapshots.write(
+        s, bodies, m.continuum, m.x_start, m.y_start, &m.fragments);
+      if (m.interfaces.n_interfaces() > 0)
+        crack_writer.write(s, m.interfaces);
     };
     if (op.write_vtu)
-      snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+      write_snapshot();
     write_energy();
 
     double        next_vtu   = op.vtu_interval > 0 ? op.vtu_interval : t_end;
@@ -366,7 +388,7 @@ namespace fdem
           }
         if (op.write_vtu && (s.time >= next_vtu - eps || s.time >= t_end - eps))
           {
-            snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+            write_snapshot();
             while (next_vtu <= s.time + eps)
               next_vtu += op.vtu_interval > 0 ? op.vtu_interval : t_end;
           }
@@ -542,6 +564,19 @@ namespace fdem
   {
     unsigned int b, c;
     return impl->continuum.min_jacobian(impl->s, b, c);
+  }
+
+  const CohesiveInterfaces &
+  Simulation::cohesive_interfaces() const
+  {
+    return impl->interfaces;
+  }
+
+  const Fragments &
+  Simulation::fragments()
+  {
+    impl->fragments.update(impl->interfaces);
+    return impl->fragments;
   }
 
   struct Session::Impl

@@ -1,15 +1,97 @@
+#include <deal.II/base/quadrature_lib.h>
+
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/fe/body.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <sstream>
 
 namespace fdem
 {
+  double
+  munjiza_softening(const double D)
+  {
+    if (D <= 0)
+      return 1;
+    if (D >= 1)
+      return 0;
+    constexpr double a = 0.63, b = 1.8, c = 6.0;
+    const double     r = 1 - D;
+    return (1 - (a + b - 1) / (a + b) *
+                  std::exp(D * (a + c * b) / ((a + b) * (1 - a - b)))) *
+           (a * r + b * std::pow(r, c));
+  }
+
+  double
+  munjiza_softening_integral()
+  {
+    static const double value = []() {
+      // z is smooth on [0, 1]: a 20-point Gauss rule is exact to round-off.
+      const dealii::QGauss<1> q(20);
+      double                  I = 0;
+      for (unsigned int k = 0; k < q.size(); ++k)
+        I += q.weight(k) * munjiza_softening(q.point(k)[0]);
+      return I;
+    }();
+    return value;
+  }
+
+  namespace
+  {
+    // A uniform number in (0, 1) from the 53 high bits of a 64-bit
+    // Mersenne twister, whose sequence is fixed by the C++ standard: the
+    // scatter is the same on every platform for a given seed.
+    double
+    uniform(std::mt19937_64 &gen)
+    {
+      return ((gen() >> 11) + 0.5) * (1. / 9007199254740992.);
+    }
+
+    double
+    strength_factor(const FractureParameters &fp, std::mt19937_64 &gen)
+    {
+      switch (fp.scatter)
+        {
+            case FractureParameters::Scatter::weibull: {
+              // Weibull of modulus m scaled to mean 1.
+              const double m = fp.weibull_modulus;
+              return std::pow(-std::log(uniform(gen)), 1 / m) /
+                     std::tgamma(1 + 1 / m);
+            }
+            case FractureParameters::Scatter::normal: {
+              // Box-Muller.
+              const double u1 = uniform(gen), u2 = uniform(gen);
+              const double z =
+                std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+              return std::max(0.05, 1 + fp.coefficient_of_variation * z);
+            }
+          default:
+            return 1;
+        }
+    }
+  } // namespace
+
   void
   CohesiveInterfaces::add_body(const Body &body)
   {
-    const double E      = body.parameters.material.youngs_modulus;
-    const double factor = body.parameters.bond_penalty_factor;
+    const auto  &fp        = body.parameters.fracture;
+    const double E         = body.parameters.material.youngs_modulus;
+    const double factor    = body.parameters.bond_penalty_factor;
+    const bool   breakable = fp.model == FractureParameters::Model::munjiza;
+    const double inf       = std::numeric_limits<double>::infinity();
+    laws.push_back({breakable,
+                    std::tan(fp.friction_angle * M_PI / 180),
+                    fp.tangential_penalty_ratio,
+                    fp.mode_I_energy,
+                    fp.mode_II_energy});
+    const unsigned int law_index = laws.size() - 1;
+    std::mt19937_64    gen(fp.seed);
+    double             worst_ratio = 0, worst_required = 0;
+
     for (const auto &cell : body.triangulation.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
         {
@@ -22,9 +104,11 @@ namespace fdem
           const auto &nb = body.cell_nodes[other->active_cell_index()];
           // The face's two vertices, and the node of each cell at each.
           unsigned int ends[2][2];
+          unsigned int vertex[2];
           for (unsigned int k = 0; k < 2; ++k)
             {
               const unsigned int v = cell->face(f)->vertex_index(k);
+              vertex[k]            = k;
               ends[k][0] = ends[k][1] = 0;
               for (unsigned int i = 0; i < 3; ++i)
                 {
@@ -34,46 +118,239 @@ namespace fdem
                     ends[k][1] = nb[i];
                 }
             }
+          // Order the ends so that the normal (-t_y, t_x) of the tangent
+          // from end 0 to end 1 points from this cell to the other.
+          const auto   p0 = cell->face(f)->vertex(0);
+          const auto   p1 = cell->face(f)->vertex(1);
+          const auto   dc = other->center() - cell->center();
+          const double tx = p1[0] - p0[0], ty = p1[1] - p0[1];
+          if (-ty * dc[0] + tx * dc[1] < 0)
+            std::swap(vertex[0], vertex[1]);
           const double L = cell->face(f)->measure();
           const double h = (cell->measure() + other->measure()) / L;
-          nodes.push_back(body.first_node + ends[0][0]);
-          nodes.push_back(body.first_node + ends[1][0]);
-          nodes.push_back(body.first_node + ends[0][1]);
-          nodes.push_back(body.first_node + ends[1][1]);
+          node_list.push_back(body.first_node + ends[vertex[0]][0]);
+          node_list.push_back(body.first_node + ends[vertex[1]][0]);
+          node_list.push_back(body.first_node + ends[vertex[0]][1]);
+          node_list.push_back(body.first_node + ends[vertex[1]][1]);
           length.push_back(L);
-          penalty.push_back(factor * E / h);
+          const double pn = factor * E / h;
+          penalty.push_back(pn);
+          if (breakable)
+            {
+              const double k = strength_factor(fp, gen);
+              tensile.push_back(k * fp.tensile_strength);
+              cohesion.push_back(k * fp.cohesion);
+              // The softening branch needs G_f above the elastic energy at
+              // the peak.
+              const double required =
+                0.5 * tensile.back() * tensile.back() / pn;
+              if (required / fp.mode_I_energy > worst_ratio)
+                {
+                  worst_ratio    = required / fp.mode_I_energy;
+                  worst_required = required;
+                }
+            }
+          else
+            {
+              tensile.push_back(inf);
+              cohesion.push_back(inf);
+            }
+          law.push_back(law_index);
+          state.push_back(intact_state);
+          locations.push_back({body.index,
+                               cell->active_cell_index(),
+                               f,
+                               other->active_cell_index(),
+                               cell->neighbor_of_neighbor(f)});
         }
+    if (worst_ratio >= 1)
+      {
+        std::ostringstream msg;
+        msg << "subsection 'Body " << body.parameters.name
+            << "/Fracture': 'Mode I fracture energy' = " << fp.mode_I_energy
+            << " J/m^2 is not above the elastic energy of an interface at "
+               "its peak, f_t^2 / (2 p_n) = "
+            << worst_required
+            << " J/m^2: raise G_f or 'Bond penalty factor', or lower "
+               "'Tensile strength'";
+        throw InputError(msg.str());
+      }
+
+    const unsigned int n = length.size();
+    cracks.resize(n);
+    damage.resize(2 * n, 0.);
+    trial.resize(2 * n);
+    previous.resize(2 * n);
+    energy_I.resize(n, 0.);
+    energy_II.resize(n, 0.);
+    active.clear();
+    for (unsigned int i = 0; i < n; ++i)
+      if (state[i] != broken_state)
+        active.push_back(i);
+    // No allocation in the step loop.
+    damaged_list.reserve(n);
+    newly_damaged.reserve(n);
+    broken_list.reserve(n);
   }
 
-  void
-  CohesiveInterfaces::add_forces(NodalState &s, double)
+  inline void
+  CohesiveInterfaces::evaluate(const unsigned int i,
+                               const double       o,
+                               const double       s,
+                               const double       D_hist,
+                               const bool         grow,
+                               PointState        &p) const
   {
-    const unsigned int n  = length.size();
-    const double      *x  = s.x.data();
-    const double      *y  = s.y.data();
-    double            *fx = s.fx.data();
-    double            *fy = s.fy.data();
-    for (unsigned int i = 0; i < n; ++i)
+    const Law   &L  = laws[law[i]];
+    const double pn = penalty[i], pt = L.tangential_ratio * pn;
+    const double sigma_el = pn * o;
+    p.o                   = o;
+    p.s                   = s;
+    if (!L.breakable)
       {
-        const unsigned int a0 = nodes[4 * i], a1 = nodes[4 * i + 1],
-                           b0 = nodes[4 * i + 2], b1 = nodes[4 * i + 3];
-        // Current frame: tangent along the mid-line of the two edges.
-        double       tx = 0.5 * (x[a1] + x[b1] - x[a0] - x[b0]);
-        double       ty = 0.5 * (y[a1] + y[b1] - y[a0] - y[b0]);
-        const double il = 1. / std::sqrt(tx * tx + ty * ty);
-        tx *= il;
-        ty *= il;
-        const double nx = -ty, ny = tx;
-        const double k = 0.5 * length[i] * penalty[i];
+        p.sigma = sigma_el;
+        p.tau   = pt * s;
+        p.D     = 0;
+        return;
+      }
+    const double I  = munjiza_softening_integral();
+    const double ft = tensile[i];
+    const double fs = cohesion[i] + (sigma_el < 0 ? -sigma_el * L.tan_phi : 0);
+    const double op = ft / pn, sp = fs / pt;
+    const double dor = (L.G_I - 0.5 * ft * op) / (ft * I);
+    // Under a high compression the elastic energy at the shear peak can
+    // exceed G_II: the softening is then brittle (a short drop).
+    const double dsr = std::max((L.G_II - 0.5 * fs * sp) / (fs * I), 1e-3 * sp);
+    double       D   = D_hist;
+    if (grow)
+      {
+        const double as = std::abs(s);
+        const double Do = o > op ? (o - op) / dor : 0.;
+        const double Ds = as > sp ? (as - sp) / dsr : 0.;
+        D               = std::max(D, std::sqrt(Do * Do + Ds * Ds));
+      }
+    p.D = D;
+    if (D <= 0)
+      {
+        p.sigma = sigma_el;
+        p.tau   = pt * s;
+      }
+    else if (D >= 1)
+      {
+        // Fully softened end of an interface whose other end still holds:
+        // it resists closing only.
+        p.sigma = o < 0 ? sigma_el : 0.;
+        p.tau   = 0;
+      }
+    else
+      {
+        const double z  = munjiza_softening(D);
+        const double oD = op + D * dor, sD = sp + D * dsr;
+        p.sigma = o >= 0 ? z * ft * o / oD : sigma_el;
+        p.tau   = z * fs * s / sD;
+      }
+  }
+
+  namespace
+  {
+    // Opening and sliding at both ends of an interface in its current
+    // frame (tangent along the mid-line of the two edges).
+    struct Kinematics
+    {
+      double nx, ny, tx, ty;
+      double o[2], s[2];
+    };
+
+    inline void
+    kinematics(const unsigned int *nd,
+               const double       *x,
+               const double       *y,
+               Kinematics         &k)
+    {
+      const unsigned int a0 = nd[0], a1 = nd[1], b0 = nd[2], b1 = nd[3];
+      double             tx = 0.5 * (x[a1] + x[b1] - x[a0] - x[b0]);
+      double             ty = 0.5 * (y[a1] + y[b1] - y[a0] - y[b0]);
+      const double       il = 1. / std::sqrt(tx * tx + ty * ty);
+      tx *= il;
+      ty *= il;
+      k.tx             = tx;
+      k.ty             = ty;
+      k.nx             = -ty;
+      k.ny             = tx;
+      const double dx0 = x[b0] - x[a0], dy0 = y[b0] - y[a0];
+      const double dx1 = x[b1] - x[a1], dy1 = y[b1] - y[a1];
+      k.o[0] = dx0 * k.nx + dy0 * k.ny;
+      k.s[0] = dx0 * tx + dy0 * ty;
+      k.o[1] = dx1 * k.nx + dy1 * k.ny;
+      k.s[1] = dx1 * tx + dy1 * ty;
+    }
+  } // namespace
+
+  void
+  CohesiveInterfaces::add_forces(NodalState &s, const double dt)
+  {
+    const bool grow = dt > 0;
+    if (grow)
+      {
+        newly_damaged.clear();
+        have_trial = true;
+        trial_time = s.time;
+      }
+    const double *x  = s.x.data();
+    const double *y  = s.y.data();
+    double       *fx = s.fx.data();
+    double       *fy = s.fy.data();
+    for (const unsigned int i : active)
+      {
+        const unsigned int *nd = &node_list[4 * i];
+        Kinematics          k;
+        kinematics(nd, x, y, k);
+        double sg[2], ta[2];
+        if (state[i] == intact_state)
+          {
+            const Law   &L  = laws[law[i]];
+            const double pn = penalty[i], pt = L.tangential_ratio * pn;
+            sg[0] = pn * k.o[0];
+            sg[1] = pn * k.o[1];
+            ta[0] = pt * k.s[0];
+            ta[1] = pt * k.s[1];
+            if (grow && L.breakable)
+              {
+                // Mohr-Coulomb with tension cut-off at both ends.
+                const double ft = tensile[i], c = cohesion[i];
+                bool         over = false;
+                for (unsigned int e = 0; e < 2; ++e)
+                  over =
+                    over || sg[e] > ft ||
+                    std::abs(ta[e]) > c + (sg[e] < 0 ? -sg[e] * L.tan_phi : 0.);
+                if (over)
+                  {
+                    for (unsigned int e = 0; e < 2; ++e)
+                      {
+                        PointState &p = trial[2 * i + e];
+                        evaluate(i, k.o[e], k.s[e], 0., true, p);
+                        sg[e] = p.sigma;
+                        ta[e] = p.tau;
+                      }
+                    newly_damaged.push_back(i);
+                  }
+              }
+          }
+        else
+          for (unsigned int e = 0; e < 2; ++e)
+            {
+              PointState  tmp;
+              PointState &p = grow ? trial[2 * i + e] : tmp;
+              evaluate(i, k.o[e], k.s[e], damage[2 * i + e], grow, p);
+              sg[e] = p.sigma;
+              ta[e] = p.tau;
+            }
+        const double w = 0.5 * length[i];
         for (unsigned int e = 0; e < 2; ++e)
           {
-            const unsigned int a = e ? a1 : a0, b = e ? b1 : b0;
-            const double       dx = x[b] - x[a], dy = y[b] - y[a];
-            const double       o  = dx * nx + dy * ny;
-            const double       sl = dx * tx + dy * ty;
-            // Intact branch: sigma = p o, tau = p s.
-            const double gx = k * (o * nx + sl * tx);
-            const double gy = k * (o * ny + sl * ty);
+            const unsigned int a = nd[e], b = nd[2 + e];
+            const double       gx = w * (sg[e] * k.nx + ta[e] * k.tx);
+            const double       gy = w * (sg[e] * k.ny + ta[e] * k.ty);
             fx[a] += gx;
             fy[a] += gy;
             fx[b] -= gx;
@@ -83,17 +360,130 @@ namespace fdem
   }
 
   void
+  CohesiveInterfaces::end_step(const NodalState &)
+  {
+    if (!have_trial)
+      return;
+    have_trial = false;
+    for (const unsigned int i : newly_damaged)
+      {
+        state[i] = damaged_state;
+        damaged_list.push_back(i);
+        for (unsigned int e = 0; e < 2; ++e)
+          previous[2 * i + e] = trial[2 * i + e];
+      }
+    bool any_broken = false;
+    for (const unsigned int i : damaged_list)
+      {
+        const double w = 0.5 * length[i];
+        for (unsigned int e = 0; e < 2; ++e)
+          {
+            const PointState &p = trial[2 * i + e];
+            PointState       &q = previous[2 * i + e];
+            // Work of the tractions over the step (trapezoidal) minus the
+            // change of the secant energy sigma o / 2 + tau s / 2.
+            energy_I[i] += w * 0.5 * (q.sigma * p.o - p.sigma * q.o);
+            energy_II[i] += w * 0.5 * (q.tau * p.s - p.tau * q.s);
+            damage[2 * i + e] = p.D;
+            q                 = p;
+          }
+        if (damage[2 * i] >= 1 && damage[2 * i + 1] >= 1)
+          {
+            state[i]        = broken_state;
+            const double E  = energy_I[i] + energy_II[i];
+            const double fI = E > 0 ? energy_I[i] / E : 1.;
+            cracks[i]       = {trial_time,
+                         fI > 0.8 ? Mode::tensile :
+                               fI < 0.2 ? Mode::shear :
+                                          Mode::mixed,
+                               fI,
+                               E,
+                               length[i]};
+            broken_energy += E;
+            broken_length += length[i];
+            broken_list.push_back(i);
+            any_broken = true;
+          }
+      }
+    if (any_broken)
+      {
+        ++version;
+        const auto is_broken = [this](const unsigned int i) {
+          return state[i] == broken_state;
+        };
+        damaged_list.erase(std::remove_if(damaged_list.begin(),
+                                          damaged_list.end(),
+                                          is_broken),
+                           damaged_list.end());
+        active.erase(std::remove_if(active.begin(), active.end(), is_broken),
+                     active.end());
+      }
+  }
+
+  void
   CohesiveInterfaces::energy(const NodalState        &s,
                              std::vector<EnergyTerm> &terms) const
   {
     double W = 0;
-    for (unsigned int i = 0; i < length.size(); ++i)
-      for (unsigned int e = 0; e < 2; ++e)
-        {
-          const unsigned int a = nodes[4 * i + e], b = nodes[4 * i + 2 + e];
-          const double       dx = s.x[b] - s.x[a], dy = s.y[b] - s.y[a];
-          W += 0.25 * length[i] * penalty[i] * (dx * dx + dy * dy);
-        }
+    for (const unsigned int i : active)
+      {
+        Kinematics k;
+        kinematics(&node_list[4 * i], s.x.data(), s.y.data(), k);
+        for (unsigned int e = 0; e < 2; ++e)
+          {
+            PointState p;
+            evaluate(i,
+                     k.o[e],
+                     k.s[e],
+                     state[i] == intact_state ? 0. : damage[2 * i + e],
+                     true,
+                     p);
+            W += 0.5 * length[i] * 0.5 * (p.sigma * p.o + p.tau * p.s);
+          }
+      }
     terms.push_back({"cohesive elastic", W, EnergyTerm::stored});
+    terms.push_back({"fracture", fracture_energy(), EnergyTerm::dissipated});
+  }
+
+  void
+  CohesiveInterfaces::series(
+    std::vector<std::pair<std::string, double>> &values) const
+  {
+    values.emplace_back("crack_length", crack_length());
+    values.emplace_back("broken_interfaces", broken_list.size());
+  }
+
+  double
+  CohesiveInterfaces::crack_length() const
+  {
+    return broken_length;
+  }
+
+  double
+  CohesiveInterfaces::fracture_energy() const
+  {
+    double E = broken_energy;
+    for (const unsigned int i : damaged_list)
+      E += energy_I[i] + energy_II[i];
+    return E;
+  }
+
+  std::pair<double, double>
+  CohesiveInterfaces::traction(const NodalState  &s,
+                               const unsigned int i,
+                               const unsigned int e) const
+  {
+    if (state[i] == broken_state)
+      return {0., 0.};
+    Kinematics k;
+    kinematics(&node_list[4 * i], s.x.data(), s.y.data(), k);
+    PointState p;
+    evaluate(i,
+             k.o[e],
+             k.s[e],
+             state[i] == intact_state ? 0. : damage[2 * i + e],
+             false,
+             p);
+    return {p.sigma, p.tau};
   }
 } // namespace fdem

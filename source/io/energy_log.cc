@@ -17,14 +17,18 @@ namespace fdem
                    const unsigned long            step,
                    const double                   kinetic,
                    const std::vector<EnergyTerm> &terms,
-                   const double                   balance_error)
+                   const double                   balance_error,
+                   const std::vector<std::pair<std::string, double>> &series)
   {
     if (!header_written)
       {
         out << "time,step,kinetic";
         for (const auto &t : terms)
           out << "," << t.name;
-        out << ",balance_error\n";
+        out << ",balance_error";
+        for (const auto &v : series)
+          out << "," << v.first;
+        out << "\n";
         header_written = true;
       }
     char buf[64];
@@ -35,8 +39,14 @@ namespace fdem
         std::snprintf(buf, sizeof(buf), ",%.9g", t.value);
         row += buf;
       }
-    std::snprintf(buf, sizeof(buf), ",%.3e\n", balance_error);
+    std::snprintf(buf, sizeof(buf), ",%.3e", balance_error);
     row += buf;
+    for (const auto &v : series)
+      {
+        std::snprintf(buf, sizeof(buf), ",%.9g", v.second);
+        row += buf;
+      }
+    row += "\n";
     out << row << std::flush;
   }
 } // namespace fdem

@@ -1,6 +1,7 @@
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <fdem/discrete/fragments.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
 #include <fdem/io/snapshot_writer.h>
@@ -39,7 +40,8 @@ namespace fdem
                         const std::vector<const Body *> &bodies,
                         const ContinuumForces           &continuum,
                         const std::vector<double>       &x_start,
-                        const std::vector<double>       &y_start)
+                        const std::vector<double>       &y_start,
+                        const Fragments                 *fragments)
   {
     using namespace dealii;
     const unsigned int       index = records.size();
@@ -63,7 +65,8 @@ namespace fdem
           }
         const auto         stress = continuum.cell_stress(s, b->index);
         const unsigned int nc     = b->triangulation.n_active_cells();
-        Vector<double> sxx(nc), syy(nc), sxy(nc), szz(nc), mises(nc), body(nc);
+        Vector<double> sxx(nc), syy(nc), sxy(nc), szz(nc), mises(nc), body(nc),
+          fragment(nc);
         for (unsigned int c = 0; c < nc; ++c)
           {
             const auto &t = stress[c];
@@ -76,6 +79,8 @@ namespace fdem
                                         (t[3] - t[0]) * (t[3] - t[0])) +
                                  3 * t[2] * t[2]);
             body[c]       = b->index;
+            fragment[c] =
+              fragments ? fragments->cell_fragments(b->index)[c] : 0;
           }
         DataOut<2> out;
         out.attach_dof_handler(b->dof_handler);
@@ -100,6 +105,7 @@ namespace fdem
         out.add_data_vector(szz, "stress_zz", DataOut<2>::type_cell_data);
         out.add_data_vector(mises, "von_mises", DataOut<2>::type_cell_data);
         out.add_data_vector(body, "body", DataOut<2>::type_cell_data);
+        out.add_data_vector(fragment, "fragment", DataOut<2>::type_cell_data);
         // Plot on the reference mesh moved by the displacement: ParaView's
         // "Warp By Vector" on 'displacement' shows the current shape.
         out.build_patches(*b->mapping, 1);
@@ -140,7 +146,8 @@ namespace fdem
                             "stress_xy",
                             "stress_zz",
                             "von_mises",
-                            "body"})
+                            "body",
+                            "fragment"})
         text << "      <PDataArray type=\"Float32\" Name=\"" << f
              << "\" format=\"ascii\"/>\n";
       text << "    </PCellData>\n    <PPoints>\n"

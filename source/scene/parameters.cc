@@ -145,6 +145,100 @@ namespace fdem
   }
 
   void
+  FractureParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fracture");
+    prm.declare_entry("Model",
+                      "unbreakable",
+                      Selection("unbreakable|munjiza"),
+                      "Fracturable bodies: law of the cohesive interfaces on "
+                      "the interior edges. unbreakable: intact penalty bonds "
+                      "that never break; munjiza: combined single and "
+                      "smeared crack model (Munjiza, Andrews & White 1999): "
+                      "penalty up to a Mohr-Coulomb strength with tension "
+                      "cut-off, then softening to zero with the fracture "
+                      "energies below, elliptical mixed-mode coupling.");
+    prm.declare_entry("Tensile strength",
+                      "5e6",
+                      Double(1e-3, 1e12),
+                      "Tensile strength f_t of the interfaces [Pa].");
+    prm.declare_entry("Cohesion",
+                      "15e6",
+                      Double(1e-3, 1e12),
+                      "Cohesion c of the interfaces: shear strength "
+                      "f_s = c + sigma_n tan(phi), sigma_n the normal "
+                      "compression [Pa].");
+    prm.declare_entry("Friction angle",
+                      "30",
+                      Double(0, 89),
+                      "Internal friction angle phi of the intact interfaces "
+                      "[deg].");
+    prm.declare_entry("Mode I fracture energy",
+                      "50",
+                      Double(1e-9, 1e9),
+                      "Energy dissipated per unit crack area in pure opening, "
+                      "G_f [J/m^2]; it must exceed the elastic energy at the "
+                      "peak, f_t^2 / (2 p_n).");
+    prm.declare_entry("Mode II fracture energy",
+                      "0",
+                      Double(0, 1e9),
+                      "Energy dissipated per unit crack area in pure sliding, "
+                      "G_II [J/m^2]; 0 takes G_II = G_f.");
+    prm.declare_entry("Tangential penalty ratio",
+                      "1",
+                      Double(0.01, 100),
+                      "Tangential penalty p_t as a multiple of the normal "
+                      "penalty p_n = (Bond penalty factor) E / h [-].");
+    prm.declare_entry("Strength scatter",
+                      "none",
+                      Selection("none|weibull|normal"),
+                      "Heterogeneity: each interface's f_t and c are "
+                      "multiplied by one random factor of mean 1, drawn "
+                      "from a Weibull distribution of the modulus below or a "
+                      "normal distribution of the coefficient of variation "
+                      "below (truncated at 0.05), reproducibly from the seed.");
+    prm.declare_entry("Weibull modulus",
+                      "10",
+                      Double(1, 100),
+                      "Strength scatter weibull: Weibull modulus m [-] "
+                      "(larger is more uniform).");
+    prm.declare_entry("Coefficient of variation",
+                      "0.1",
+                      Double(0, 0.5),
+                      "Strength scatter normal: standard deviation of the "
+                      "factor [-].");
+    prm.declare_entry("Random seed",
+                      "1",
+                      Integer(0, 2147483647),
+                      "Seed of the strength scatter [-]; the same seed gives "
+                      "the same field.");
+    prm.leave_subsection();
+  }
+
+  void
+  FractureParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fracture");
+    model = prm.get("Model") == "munjiza" ? Model::munjiza : Model::unbreakable;
+    tensile_strength         = prm.get_double("Tensile strength");
+    cohesion                 = prm.get_double("Cohesion");
+    friction_angle           = prm.get_double("Friction angle");
+    mode_I_energy            = prm.get_double("Mode I fracture energy");
+    mode_II_energy           = prm.get_double("Mode II fracture energy");
+    tangential_penalty_ratio = prm.get_double("Tangential penalty ratio");
+    const std::string sc     = prm.get("Strength scatter");
+    scatter                  = sc == "weibull" ? Scatter::weibull :
+                               sc == "normal"  ? Scatter::normal :
+                                                 Scatter::none;
+    weibull_modulus          = prm.get_double("Weibull modulus");
+    coefficient_of_variation = prm.get_double("Coefficient of variation");
+    seed                     = prm.get_integer("Random seed");
+    prm.leave_subsection();
+    if (mode_II_energy == 0)
+      mode_II_energy = mode_I_energy;
+  }
+
+  void
   BodyParameters::declare(ParameterHandler &prm)
   {
     prm.declare_entry("Kind",
@@ -183,6 +277,7 @@ namespace fdem
                       "0, 0",
                       two_doubles,
                       "Initial velocity vx, vy of the whole body [m/s].");
+    FractureParameters::declare(prm);
   }
 
   void
@@ -198,6 +293,13 @@ namespace fdem
     bond_penalty_factor     = prm.get_double("Bond penalty factor");
     initial_velocity        = get_pair(prm, "Initial velocity");
     const std::string where = "subsection 'Body " + body_name + "': ";
+    fracture.parse(prm);
+    if (fracture.model == FractureParameters::Model::munjiza &&
+        kind != Kind::fracturable)
+      throw InputError(where +
+                       "'Fracture/Model' = munjiza needs 'Kind' = "
+                       "fracturable: only fracturable bodies have cohesive "
+                       "interfaces");
     if (!(material.density > 0))
       throw InputError(where + "'Density' must be > 0 kg/m^3, got " +
                        prm.get("Density"));

@@ -4,6 +4,7 @@
 #include <fdem/core/nodal_state.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdem
@@ -52,6 +53,13 @@ namespace fdem
     // Appends this contributor's terms of the energy balance at state s.
     virtual void
     energy(const NodalState &, std::vector<EnergyTerm> &) const
+    {
+    }
+
+    // Appends other scalar time series of this effect (name, value) for
+    // the CSV beside the energies: crack length, number of contacts, ...
+    virtual void
+    series(std::vector<std::pair<std::string, double>> &) const
     {
     }
 

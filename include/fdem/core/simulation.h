@@ -12,6 +12,9 @@
 
 namespace fdem
 {
+  class CohesiveInterfaces;
+  class Fragments;
+
   // What a run reports at its end.
   struct RunSummary
   {
@@ -95,6 +98,15 @@ namespace fdem
     // Smallest det F over the mesh.
     double
     min_jacobian() const;
+
+    // The cohesive interfaces of the fracturable bodies (broken or not,
+    // where, cracks, topology version): see cohesive_interfaces.h.
+    const CohesiveInterfaces &
+    cohesive_interfaces() const;
+    // The fragments (connected parts through unbroken interfaces), rebuilt
+    // here if an interface broke since the last call.
+    const Fragments &
+    fragments();
 
     struct Impl;
 

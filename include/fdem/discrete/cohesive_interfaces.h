@@ -4,24 +4,86 @@
 #include <fdem/core/force_contributor.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdem
 {
   class Body;
 
-  // The interior edges of fracturable bodies. Each edge joins two triangles
-  // that have their own nodes; the two node pairs at its ends are held
-  // together by a penalty on their separation, split into opening o and
-  // sliding s in the edge's current frame (Munjiza 2004, ch. 8): traction
-  // sigma = p_n o, tau = p_t s, integrated by the trapezoidal rule along the
-  // reference edge length. With a large penalty the body behaves as one piece.
+  // Munjiza's softening curve z(D) of the combined single and smeared crack
+  // model (Munjiza, Andrews & White 1999; Munjiza 2004, eq. 8.12), with
+  // a = 0.63, b = 1.8, c = 6: z(0) = 1, z(1) = 0.
+  double
+  munjiza_softening(double D);
+
+  // Its integral over [0, 1] (0.38631, not 1/3), computed once by Gauss
+  // quadrature; the softening lengths are calibrated with it.
+  double
+  munjiza_softening_integral();
+
+  // The interior edges of fracturable bodies as cohesive interfaces:
+  // Munjiza's combined single and smeared crack model (Munjiza, Andrews &
+  // White 1999; Munjiza 2004, ch. 8), as in Y-Geo/Irazu. Each edge joins two
+  // triangles with their own nodes; at each end (trapezoidal rule, weight
+  // L/2 per end) the opening o and sliding s are the relative displacement of
+  // the node pair in the edge's current frame. Per end point:
+  //  - intact: sigma = p_n o, tau = p_t s, up to the strength: tension
+  //    cut-off f_t, Mohr-Coulomb f_s = c + max(-sigma, 0) tan(phi);
+  //  - softening with the irreversible damage D = max over the history of
+  //    sqrt(<(o - o_p)/(o_r - o_p)>^2 + <(|s| - s_p)/(s_r - s_p)>^2),
+  //    o_p = f_t/p_n, s_p = f_s/p_t: sigma = z(D) f_t o / o_D (o >= 0),
+  //    sigma = p_n o (closing), tau = z(D) f_s s / s_D, with
+  //    o_D = o_p + D (o_r - o_p), s_D = s_p + D (s_r - s_p): on the envelope
+  //    when loading, along the secant to the origin when unloading;
+  //  - o_r, s_r are set so that the area under each pure-mode curve is
+  //    exactly G_f, G_II: f_t o_p / 2 + f_t (o_r - o_p) I = G_f, I the
+  //    integral of z;
+  //  - an interface is broken when both ends have D >= 1; it then carries
+  //    no force, for good, and its two faces are free surfaces.
+  // The damage grows only in steps of the integrator (dt > 0, committed in
+  // end_step()); with dt = 0 (the linearisation for the stable step and
+  // static solves) the law is evaluated with the damage frozen at its
+  // history. The dissipated energy is the work of the tractions
+  // (trapezoidal in time) minus the recoverable (secant) energy.
   class CohesiveInterfaces : public ForceContributor
   {
   public:
-    // Adds every interior edge of a fracturable body; the penalty is
-    // factor * E / h with h = (A1 + A2) / L the mean altitude of the two
-    // triangles on the edge of length L.
+    // How an interface broke, from the fraction of its dissipated energy
+    // that went into opening (mode I): tensile above 0.8, shear below 0.2.
+    enum class Mode
+    {
+      tensile,
+      shear,
+      mixed
+    };
+
+    // Where an interface is: two cells of one body and their local face
+    // numbers (deal.II active cell index and face number). Its nodes in
+    // the nodal arrays are nodes(i): a0, a1 on cell_a's face, b0, b1 on
+    // cell_b's face, a0 and b0 at the same reference point; the normal of
+    // the frame points from cell a to cell b.
+    struct Location
+    {
+      unsigned int body;
+      unsigned int cell_a, face_a;
+      unsigned int cell_b, face_b;
+    };
+
+    struct Crack
+    {
+      double time;            // of breaking [s]
+      Mode   mode;            // by the mode-I share of the energy
+      double mode_I_fraction; // [-]
+      double energy;          // dissipated by this interface [J/m]
+      double length;          // reference length [m]
+    };
+
+    // Adds every interior edge of a fracturable body with its law (from
+    // the body's 'Fracture' subsection); the normal penalty is
+    // p_n = (Bond penalty factor) E / h with h = (A1 + A2) / L the mean
+    // altitude of the two triangles on the edge of length L. Throws
+    // InputError when G_f does not exceed the elastic energy at the peak.
     void
     add_body(const Body &body);
 
@@ -35,7 +97,15 @@ namespace fdem
     add_forces(NodalState &s, double dt) override;
 
     void
+    end_step(const NodalState &s) override;
+
+    // "cohesive elastic" (stored) and "fracture" (dissipated).
+    void
     energy(const NodalState &s, std::vector<EnergyTerm> &terms) const override;
+
+    // "crack_length" [m] and "broken_interfaces" [-].
+    void
+    series(std::vector<std::pair<std::string, double>> &values) const override;
 
     unsigned int
     n_interfaces() const
@@ -43,12 +113,124 @@ namespace fdem
       return length.size();
     }
 
+    // ---- What the contact layer and the output use. ----
+
+    bool
+    broken(const unsigned int i) const
+    {
+      return state[i] == broken_state;
+    }
+    // Interfaces that have lost part of their strength (not broken).
+    bool
+    damaged(const unsigned int i) const
+    {
+      return state[i] == damaged_state;
+    }
+    const Location &
+    location(const unsigned int i) const
+    {
+      return locations[i];
+    }
+    const unsigned int *
+    nodes(const unsigned int i) const
+    {
+      return &node_list[4 * i];
+    }
+    double
+    reference_length(const unsigned int i) const
+    {
+      return length[i];
+    }
+    // Valid for broken interfaces.
+    const Crack &
+    crack(const unsigned int i) const
+    {
+      return cracks[i];
+    }
+    // Broken interfaces in the order they broke. A client that has seen
+    // the first k of them only needs to look at the rest; each gives two
+    // new free surfaces, (body, cell_a, face_a) and (body, cell_b, face_b).
+    const std::vector<unsigned int> &
+    broken_interfaces() const
+    {
+      return broken_list;
+    }
+    // Counts the steps in which some interface broke: a changed value
+    // means the free surfaces and fragments have changed.
+    unsigned int
+    topology_version() const
+    {
+      return version;
+    }
+    double
+    crack_length() const;
+    double
+    fracture_energy() const;
+
+    // Normal traction sigma and shear traction tau [Pa] at end e (0, 1) of
+    // interface i at the current positions, with the damage frozen at its
+    // history (for tests and probes).
+    std::pair<double, double>
+    traction(const NodalState &s, unsigned int i, unsigned int e) const;
+
   private:
-    // Per interface: nodes a0, a1 on one side and b0, b1 on the other, with
-    // a0 and b0 at the same reference point.
-    std::vector<unsigned int> nodes;
-    std::vector<double>       length;  // reference length [m]
-    std::vector<double>       penalty; // [Pa/m]
+    static constexpr unsigned char intact_state = 0, damaged_state = 1,
+                                   broken_state = 2;
+
+    // Per body: the constants of its law.
+    struct Law
+    {
+      bool   breakable;
+      double tan_phi;
+      double tangential_ratio; // p_t / p_n
+      double G_I, G_II;        // [J/m^2]
+    };
+
+    // What the law gives at one end point.
+    struct PointState
+    {
+      double o, s, sigma, tau, D;
+    };
+
+    // The law at one end point of interface i, from the damage history
+    // D_hist, letting the damage grow if grow.
+    void
+    evaluate(unsigned int i,
+             double       o,
+             double       s,
+             double       D_hist,
+             bool         grow,
+             PointState  &p) const;
+
+    std::vector<Law> laws;
+
+    // Per interface, read every step.
+    std::vector<unsigned int>  node_list; // 4 per interface
+    std::vector<double>        length;    // reference length [m]
+    std::vector<double>        penalty;   // p_n [Pa/m]
+    std::vector<double>        tensile;   // f_t [Pa]
+    std::vector<double>        cohesion;  // c [Pa]
+    std::vector<unsigned int>  law;       // index into laws
+    std::vector<unsigned char> state;
+    // Interfaces that are not broken: the loop of add_forces().
+    std::vector<unsigned int> active;
+
+    // Per interface, touched only once it is damaged.
+    std::vector<Location>   locations;
+    std::vector<Crack>      cracks;
+    std::vector<double>     damage;   // 2 per interface: history of D
+    std::vector<PointState> trial;    // 2 per interface: at the last forces
+    std::vector<PointState> previous; // 2 per interface: last committed
+    std::vector<double>     energy_I, energy_II; // per interface [J/m]
+
+    std::vector<unsigned int> damaged_list;          // damaged, not broken
+    std::vector<unsigned int> newly_damaged;         // by the last add_forces
+    std::vector<unsigned int> broken_list;           // in order of breaking
+    bool                      have_trial    = false; // add_forces with dt > 0
+    double                    trial_time    = 0;
+    unsigned int              version       = 0;
+    double                    broken_energy = 0; // of broken interfaces
+    double                    broken_length = 0;
   };
 } // namespace fdem
 

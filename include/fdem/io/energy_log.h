@@ -5,24 +5,26 @@
 
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdem
 {
   // The energy balance over time as CSV: time, step, kinetic, one column
-  // per energy term (stored, dissipated, work) and the relative balance
-  // error. Rows are written whole and flushed, so a killed run leaves a
-  // readable file.
+  // per energy term (stored, dissipated, work), the relative balance
+  // error, then the contributors' other series (crack length, ...). Rows are
+  // written whole and flushed, so a killed run leaves a readable file.
   class EnergyLog
   {
   public:
     explicit EnergyLog(const std::string &file);
     void
-    write(double                         time,
-          unsigned long                  step,
-          double                         kinetic,
-          const std::vector<EnergyTerm> &terms,
-          double                         balance_error);
+    write(double                                             time,
+          unsigned long                                      step,
+          double                                             kinetic,
+          const std::vector<EnergyTerm>                     &terms,
+          double                                             balance_error,
+          const std::vector<std::pair<std::string, double>> &series = {});
 
   private:
     std::ofstream out;

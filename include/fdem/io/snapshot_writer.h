@@ -11,10 +11,12 @@ namespace fdem
 {
   class Body;
   class ContinuumForces;
+  class Fragments;
 
   // Snapshots for ParaView: one VTU per body and output time (deal.II
   // DataOut: displacement, velocity, dynamic displacement as nodal fields;
-  // Cauchy stress, von Mises stress, body as cell fields), a PVTU that joins
+  // Cauchy stress, von Mises stress, body, fragment as cell fields; the
+  // fragment is 0 without fragments), a PVTU that joins
   // the bodies of one time, and a PVD collection of all times. Every file is
   // written under a temporary name and renamed, so a killed run never leaves
   // a truncated file.
@@ -28,7 +30,8 @@ namespace fdem
           const std::vector<const Body *> &bodies,
           const ContinuumForces           &continuum,
           const std::vector<double>       &x_start,
-          const std::vector<double>       &y_start);
+          const std::vector<double>       &y_start,
+          const Fragments                 *fragments = nullptr);
 
     unsigned int
     n_written() const

@@ -67,6 +67,39 @@ namespace fdem
     s_wave_speed() const;
   };
 
+  // Cohesive fracture of a fracturable body's interior edges (Munjiza's
+  // combined single and smeared crack model, Munjiza, Andrews & White
+  // 1999): subsection 'Fracture' of 'Body <name>'. See doc/fracture.md.
+  struct FractureParameters
+  {
+    enum class Model
+    {
+      unbreakable, // intact penalty bonds of infinite strength
+      munjiza      // Mohr-Coulomb with tension cut-off, softening to zero
+    };
+    enum class Scatter
+    {
+      none,
+      weibull,
+      normal
+    };
+    Model        model;
+    double       tensile_strength;         // f_t [Pa]
+    double       cohesion;                 // c [Pa]
+    double       friction_angle;           // phi [deg]
+    double       mode_I_energy;            // G_f [J/m^2]
+    double       mode_II_energy;           // G_II [J/m^2]
+    double       tangential_penalty_ratio; // p_t / p_n [-]
+    Scatter      scatter;
+    double       weibull_modulus;          // m [-]
+    double       coefficient_of_variation; // [-]
+    unsigned int seed;
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm);
+  };
+
   struct BodyParameters
   {
     enum class Kind
@@ -80,6 +113,7 @@ namespace fdem
     double                gravity_factor;
     double                bond_penalty_factor;
     std::array<double, 2> initial_velocity;
+    FractureParameters    fracture;
     static void
     declare(dealii::ParameterHandler &prm);
     void

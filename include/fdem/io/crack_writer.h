@@ -1,0 +1,55 @@
+#ifndef fdem_io_crack_writer_h
+#define fdem_io_crack_writer_h
+
+#include <fdem/core/nodal_state.h>
+#include <fdem/discrete/fragments.h>
+
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fdem
+{
+  class CohesiveInterfaces;
+
+  // The cracks for ParaView: per output time a VTU of line cells, one per
+  // broken interface (Munjiza 2004, ch. 8: a crack is a broken edge), on the
+  // mid-line of its two faces at the current positions, with cell fields
+  // mode (0 tensile, 1 shear, 2 mixed), mode_I_fraction, time_of_breaking
+  // [s], energy [J/m], length [m], body and interface; and a PVD collection
+  // cracks.pvd beside solution.pvd.
+  class CrackWriter
+  {
+  public:
+    explicit CrackWriter(const std::string &directory);
+
+    void
+    write(const NodalState &s, const CohesiveInterfaces &interfaces);
+
+  private:
+    std::string                                 directory;
+    std::vector<std::pair<double, std::string>> records;
+  };
+
+  // Fragment statistics over time as CSV (fragments.csv): count, largest,
+  // median and smallest fragment mass [kg/m], and counts per size class by
+  // the fragment's share of its body's mass (> 50 %, 10-50 %, 1-10 %,
+  // < 1 %). Rows are flushed whole.
+  class FragmentLog
+  {
+  public:
+    explicit FragmentLog(const std::string &file);
+
+    void
+    write(double                                  time,
+          unsigned long                           step,
+          const std::vector<Fragments::Fragment> &fragments,
+          const std::vector<double>              &body_mass);
+
+  private:
+    std::ofstream out;
+  };
+} // namespace fdem
+
+#endif
