@@ -559,6 +559,29 @@ namespace fdem
     return stress[best];
   }
 
+  std::vector<unsigned int>
+  Simulation::cell_nodes_near(const double       X,
+                              const double       Y,
+                              const unsigned int b) const
+  {
+    const auto  &body = *impl->bodies.at(b);
+    unsigned int best = 0;
+    double       d2   = std::numeric_limits<double>::max();
+    for (const auto &cell : body.triangulation.active_cell_iterators())
+      {
+        const double d = cell->center().distance_square(dealii::Point<2>(X, Y));
+        if (d < d2)
+          {
+            d2   = d;
+            best = cell->active_cell_index();
+          }
+      }
+    std::vector<unsigned int> nodes;
+    for (const unsigned int k : body.cell_nodes[best])
+      nodes.push_back(body.first_node + k);
+    return nodes;
+  }
+
   double
   Simulation::min_jacobian() const
   {

@@ -95,6 +95,10 @@ namespace fdem
     // centre is nearest to (X, Y).
     std::array<double, 4>
     stress_near(double X, double Y, unsigned int b) const;
+    // The nodes (in the nodal arrays) of the cell of body b whose
+    // reference centre is nearest to (X, Y).
+    std::vector<unsigned int>
+    cell_nodes_near(double X, double Y, unsigned int b) const;
     // Smallest det F over the mesh.
     double
     min_jacobian() const;
