@@ -137,10 +137,11 @@ namespace fdem
               "byte_order=\"LittleEndian\">\n"
            << "  <PUnstructuredGrid GhostLevel=\"0\">\n"
            << "    <PPointData Vectors=\"displacement\">\n";
+      // deal.II's DataOut writes cell data as point data of the patches
+      // (constant over each cell), so every field is a PPointData here.
       for (const auto *f : {"displacement", "dynamic_displacement", "velocity"})
         text << "      <PDataArray type=\"Float32\" Name=\"" << f
              << "\" NumberOfComponents=\"3\" format=\"ascii\"/>\n";
-      text << "    </PPointData>\n    <PCellData>\n";
       for (const auto *f : {"stress_xx",
                             "stress_yy",
                             "stress_xy",
@@ -150,7 +151,7 @@ namespace fdem
                             "fragment"})
         text << "      <PDataArray type=\"Float32\" Name=\"" << f
              << "\" format=\"ascii\"/>\n";
-      text << "    </PCellData>\n    <PPoints>\n"
+      text << "    </PPointData>\n    <PPoints>\n"
            << "      <PDataArray type=\"Float32\" NumberOfComponents=\"3\"/>\n"
            << "    </PPoints>\n";
       for (const auto &p : pieces)

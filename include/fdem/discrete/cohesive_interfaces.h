@@ -162,6 +162,11 @@ namespace fdem
     {
       return version;
     }
+    unsigned int
+    n_broken() const
+    {
+      return broken_list.size();
+    }
     double
     crack_length() const;
     double
