@@ -172,6 +172,19 @@ namespace fdem
     double
     fracture_energy() const;
 
+    // Strength of interface i (after the scatter) [Pa]; infinite for an
+    // unbreakable body.
+    double
+    tensile_strength(const unsigned int i) const
+    {
+      return tensile[i];
+    }
+    double
+    cohesion_of(const unsigned int i) const
+    {
+      return cohesion[i];
+    }
+
     // Normal traction sigma and shear traction tau [Pa] at end e (0, 1) of
     // interface i at the current positions, with the damage frozen at its
     // history (for tests and probes).
