@@ -105,7 +105,9 @@ main(int argc, char **argv)
                 << r.ns_per_cell_step << " ns per cell-step); energy balance "
                 << "error " << 100 * r.energy_error << " %\n"
                 << "fdem: output in " << prm.scene.output_directory << "/"
-                << prm.scene.name << "/ (solution.pvd, energy.csv)\n";
+                << prm.scene.name
+                << "/ (solution.pvd, energy.csv; with fracturable bodies "
+                   "also cracks.pvd, fragments.csv)\n";
       if (!prm.output.test_output.empty())
         write_test_output(prm.output.test_output, sim, r);
     }

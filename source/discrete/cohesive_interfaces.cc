@@ -20,10 +20,10 @@ namespace fdem
     if (D >= 1)
       return 0;
     constexpr double a = 0.63, b = 1.8, c = 6.0;
-    const double     r = 1 - D;
+    const double     r = 1 - D, r3 = r * r * r;
     return (1 - (a + b - 1) / (a + b) *
                   std::exp(D * (a + c * b) / ((a + b) * (1 - a - b)))) *
-           (a * r + b * std::pow(r, c));
+           (a * r + b * r3 * r3); // c = 6
   }
 
   double

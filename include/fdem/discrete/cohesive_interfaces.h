@@ -221,6 +221,7 @@ namespace fdem
              PointState  &p) const;
 
     std::vector<Law> laws;
+    double           softening_integral = munjiza_softening_integral();
 
     // Per interface, read every step.
     std::vector<unsigned int>  node_list; // 4 per interface
