@@ -103,7 +103,14 @@ namespace fdem
       {
         continuum.add_body(*b, s.mass);
         if (b->discontinuous)
-          interfaces.add_body(*b);
+          try
+            {
+              interfaces.add_body(*b);
+            }
+          catch (const InputError &e)
+            {
+              throw InputError(prm.file + ": " + e.what());
+            }
         fragments.add_body(*b);
       }
     fragments.update(interfaces);
