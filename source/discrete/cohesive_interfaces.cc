@@ -157,6 +157,15 @@ namespace fdem
             }
           law.push_back(law_index);
           state.push_back(intact_state);
+          {
+            const double pt = fp.tangential_penalty_ratio * pn;
+            const Law   &lw = laws[law_index];
+            bonds.push_back({0.5 * L * pn,
+                             0.5 * L * pt,
+                             breakable ? tensile.back() / pn : inf,
+                             breakable ? cohesion.back() / pt : inf,
+                             breakable ? pn * lw.tan_phi / pt : 0.});
+          }
           locations.push_back({body.index,
                                cell->active_cell_index(),
                                f,
@@ -305,46 +314,49 @@ namespace fdem
         const unsigned int *nd = &node_list[4 * i];
         Kinematics          k;
         kinematics(nd, x, y, k);
-        double sg[2], ta[2];
         if (state[i] == intact_state)
           {
-            const Law   &L  = laws[law[i]];
-            const double pn = penalty[i], pt = L.tangential_ratio * pn;
-            sg[0] = pn * k.o[0];
-            sg[1] = pn * k.o[1];
-            ta[0] = pt * k.s[0];
-            ta[1] = pt * k.s[1];
-            if (grow && L.breakable)
+            const IntactBond &bd   = bonds[i];
+            bool              over = false;
+            if (grow)
+              for (unsigned int e = 0; e < 2; ++e)
+                over = over || k.o[e] > bd.o_p ||
+                       std::abs(k.s[e]) >
+                         bd.s_p0 + (k.o[e] < 0 ? -k.o[e] * bd.q : 0.);
+            if (!over)
               {
-                // Mohr-Coulomb with tension cut-off at both ends.
-                const double ft = tensile[i], c = cohesion[i];
-                bool         over = false;
                 for (unsigned int e = 0; e < 2; ++e)
-                  over =
-                    over || sg[e] > ft ||
-                    std::abs(ta[e]) > c + (sg[e] < 0 ? -sg[e] * L.tan_phi : 0.);
-                if (over)
                   {
-                    for (unsigned int e = 0; e < 2; ++e)
-                      {
-                        PointState &p = trial[2 * i + e];
-                        evaluate(i, k.o[e], k.s[e], 0., true, p);
-                        sg[e] = p.sigma;
-                        ta[e] = p.tau;
-                      }
-                    newly_damaged.push_back(i);
+                    const unsigned int a = nd[e], b = nd[2 + e];
+                    const double       fo = bd.k_n * k.o[e];
+                    const double       fs = bd.k_t * k.s[e];
+                    const double       gx = fo * k.nx + fs * k.tx;
+                    const double       gy = fo * k.ny + fs * k.ty;
+                    fx[a] += gx;
+                    fy[a] += gy;
+                    fx[b] -= gx;
+                    fy[b] -= gy;
                   }
+                continue;
               }
+            // Beyond the strength (Mohr-Coulomb with tension cut-off) at
+            // one end at least: the interface starts to soften.
+            newly_damaged.push_back(i);
           }
-        else
-          for (unsigned int e = 0; e < 2; ++e)
-            {
-              PointState  tmp;
-              PointState &p = grow ? trial[2 * i + e] : tmp;
-              evaluate(i, k.o[e], k.s[e], damage[2 * i + e], grow, p);
-              sg[e] = p.sigma;
-              ta[e] = p.tau;
-            }
+        double sg[2], ta[2];
+        for (unsigned int e = 0; e < 2; ++e)
+          {
+            PointState  tmp;
+            PointState &p = grow ? trial[2 * i + e] : tmp;
+            evaluate(i,
+                     k.o[e],
+                     k.s[e],
+                     state[i] == intact_state ? 0. : damage[2 * i + e],
+                     grow,
+                     p);
+            sg[e] = p.sigma;
+            ta[e] = p.tau;
+          }
         const double w = 0.5 * length[i];
         for (unsigned int e = 0; e < 2; ++e)
           {

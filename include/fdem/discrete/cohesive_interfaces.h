@@ -231,6 +231,15 @@ namespace fdem
     std::vector<double>        cohesion;  // c [Pa]
     std::vector<unsigned int>  law;       // index into laws
     std::vector<unsigned char> state;
+    // Per interface, what the intact branch needs, in one stream:
+    // k_n = p_n L/2, k_t = p_t L/2, and the strength test
+    // o > o_p or |s| > s_p0 + max(-o, 0) q with o_p = f_t/p_n,
+    // s_p0 = c/p_t, q = p_n tan(phi)/p_t (infinite strength: never).
+    struct IntactBond
+    {
+      double k_n, k_t, o_p, s_p0, q;
+    };
+    std::vector<IntactBond> bonds;
     // Interfaces that are not broken: the loop of add_forces().
     std::vector<unsigned int> active;
 
