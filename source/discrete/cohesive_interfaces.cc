@@ -42,6 +42,35 @@ namespace fdem
 
   namespace
   {
+    // The softening curve as used in the step loop: z interpolated
+    // linearly on 1024 intervals (within 1e-5 of z, and no exp per point
+    // and step), with the exact area of that interpolant, so that the
+    // calibration o_r - o_p = (G_f - f_t o_p / 2) / (f_t I) holds for the
+    // curve actually used.
+    struct SofteningTable
+    {
+      static constexpr unsigned int n = 1024;
+      double                        z[n + 2];
+      double                        integral = 0;
+      SofteningTable()
+      {
+        for (unsigned int k = 0; k <= n; ++k)
+          z[k] = munjiza_softening(double(k) / n);
+        z[n + 1] = 0;
+        for (unsigned int k = 0; k < n; ++k)
+          integral += 0.5 * (z[k] + z[k + 1]) / n;
+      }
+      // For 0 < D < 1.
+      double
+      operator()(const double D) const
+      {
+        const double       u = D * n;
+        const unsigned int k = static_cast<unsigned int>(u);
+        return z[k] + (u - k) * (z[k + 1] - z[k]);
+      }
+    };
+    const SofteningTable softening;
+
     // A uniform number in (0, 1) from the 53 high bits of a 64-bit
     // Mersenne twister, whose sequence is fixed by the C++ standard: the
     // scatter is the same on every platform for a given seed.
@@ -222,7 +251,7 @@ namespace fdem
         p.D     = 0;
         return;
       }
-    const double I  = munjiza_softening_integral();
+    const double I  = softening.integral;
     const double ft = tensile[i];
     const double fs = cohesion[i] + (sigma_el < 0 ? -sigma_el * L.tan_phi : 0);
     const double op = ft / pn, sp = fs / pt;
@@ -253,7 +282,7 @@ namespace fdem
       }
     else
       {
-        const double z  = munjiza_softening(D);
+        const double z  = softening(D);
         const double oD = op + D * dor, sD = sp + D * dsr;
         p.sigma = o >= 0 ? z * ft * o / oD : sigma_el;
         p.tau   = z * fs * s / sD;

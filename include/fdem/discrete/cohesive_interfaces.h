@@ -18,7 +18,9 @@ namespace fdem
   munjiza_softening(double D);
 
   // Its integral over [0, 1] (0.38631, not 1/3), computed once by Gauss
-  // quadrature; the softening lengths are calibrated with it.
+  // quadrature. The step loop uses z interpolated linearly on 1024
+  // intervals and calibrates the softening lengths with the area of that
+  // interpolant (which differs from this by about 1e-7).
   double
   munjiza_softening_integral();
 
@@ -221,7 +223,6 @@ namespace fdem
              PointState  &p) const;
 
     std::vector<Law> laws;
-    double           softening_integral = munjiza_softening_integral();
 
     // Per interface, read every step.
     std::vector<unsigned int>  node_list; // 4 per interface
