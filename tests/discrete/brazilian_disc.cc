@@ -1,6 +1,6 @@
 // Brazilian test, from the example prm/brazilian_disc.prm: a fracturable
 // disc (D = 0.1 m, plane strain, unit thickness; MeshAdapt triangles of
-// about 3 mm, 2300 cells), f_t = 5 MPa, G_f = 5 J/m^2, squeezed between two
+// about 3 mm, 2368 cells), f_t = 5 MPa, G_f = 5 J/m^2, squeezed between two
 // platens that close at 0.05 m/s each (ramped over 0.2 ms, so the peak
 // comes after about 50 P-wave transits of the disc). Contact is not
 // available yet, so each platen is a prescribed-velocity boundary (vy
