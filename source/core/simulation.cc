@@ -6,10 +6,12 @@
 #include <fdem/core/central_difference.h>
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
+#include <fdem/discrete/fragments.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
 #include <fdem/fe/geostatic_solver.h>
 #include <fdem/fe/gravity.h>
+#include <fdem/io/crack_writer.h>
 #include <fdem/io/energy_log.h>
 #include <fdem/io/snapshot_writer.h>
 #include <fdem/scene/mesh_reader.h>
@@ -35,6 +37,7 @@ namespace fdem
     NodalState                         s;
     ContinuumForces                    continuum;
     CohesiveInterfaces                 interfaces;
+    Fragments                          fragments;
     Gravity                            gravity;
     KinematicConstraints               constraints;
     AbsorbingBoundary                  absorbing;
@@ -111,8 +114,17 @@ namespace fdem
       {
         continuum.add_body(*b, s.mass);
         if (b->discontinuous)
-          interfaces.add_body(*b);
+          try
+            {
+              interfaces.add_body(*b);
+            }
+          catch (const InputError &e)
+            {
+              throw InputError(prm.file + ": " + e.what());
+            }
+        fragments.add_body(*b);
       }
+    fragments.update(interfaces);
     for (std::size_t i = 0; i < s.n_nodes(); ++i)
       s.inv_mass[i] = 1. / s.mass[i];
     for (const auto &b : bodies)
@@ -487,20 +499,37 @@ namespace fdem
     std::vector<const Body *> bodies;
     for (const auto &b : m.bodies)
       bodies.push_back(b.get());
-    SnapshotWriter snapshots(dir);
-    EnergyLog      energy_log(dir + "/energy.csv");
+    SnapshotWriter      snapshots(dir);
+    CrackWriter         crack_writer(dir);
+    EnergyLog           energy_log(dir + "/energy.csv");
+    FragmentLog         fragment_log(dir + "/fragments.csv");
+    std::vector<double> body_masses;
+    for (unsigned int b = 0; b < m.bodies.size(); ++b)
+      body_masses.push_back(lumped_mass(b));
 
     const double t_end        = m.prm.time.end_time;
     const auto   max_steps    = m.prm.time.max_steps;
     auto         write_energy = [&]() {
       std::vector<EnergyTerm> terms;
       m.total_energy(terms);
-      const double err = energy_balance_error();
+      const double                                err = energy_balance_error();
+      std::vector<std::pair<std::string, double>> series;
+      for (const auto *c : m.integrator.contributors)
+        c->series(series);
       energy_log.write(
-        s.time, s.step, m.integrator.kinetic_energy(s), terms, err);
+        s.time, s.step, m.integrator.kinetic_energy(s), terms, err, series);
+      m.fragments.update(m.interfaces);
+      fragment_log.write(s.time, s.step, m.fragments.compute(s), body_masses);
+    };
+    auto write_snapshot = [&]() {
+      m.fragments.update(m.interfaces);
+      snapshots.write(
+        s, bodies, m.continuum, m.x_start, m.y_start, &m.fragments);
+      if (m.interfaces.n_interfaces() > 0)
+        crack_writer.write(s, m.interfaces);
     };
     if (op.write_vtu)
-      snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+      write_snapshot();
     write_energy();
 
     // Probes: velocity and acceleration of the nearest nodes at the integer
@@ -561,7 +590,7 @@ namespace fdem
           }
         if (op.write_vtu && (s.time >= next_vtu - eps || s.time >= t_end - eps))
           {
-            snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+            write_snapshot();
             while (next_vtu <= s.time + eps)
               next_vtu += op.vtu_interval > 0 ? op.vtu_interval : t_end;
           }
@@ -717,11 +746,47 @@ namespace fdem
     return stress[best];
   }
 
+  std::vector<unsigned int>
+  Simulation::cell_nodes_near(const double       X,
+                              const double       Y,
+                              const unsigned int b) const
+  {
+    const auto  &body = *impl->bodies.at(b);
+    unsigned int best = 0;
+    double       d2   = std::numeric_limits<double>::max();
+    for (const auto &cell : body.triangulation.active_cell_iterators())
+      {
+        const double d = cell->center().distance_square(dealii::Point<2>(X, Y));
+        if (d < d2)
+          {
+            d2   = d;
+            best = cell->active_cell_index();
+          }
+      }
+    std::vector<unsigned int> nodes;
+    for (const unsigned int k : body.cell_nodes[best])
+      nodes.push_back(body.first_node + k);
+    return nodes;
+  }
+
   double
   Simulation::min_jacobian() const
   {
     unsigned int b, c;
     return impl->continuum.min_jacobian(impl->s, b, c);
+  }
+
+  const CohesiveInterfaces &
+  Simulation::cohesive_interfaces() const
+  {
+    return impl->interfaces;
+  }
+
+  const Fragments &
+  Simulation::fragments()
+  {
+    impl->fragments.update(impl->interfaces);
+    return impl->fragments;
   }
 
   struct Session::Impl

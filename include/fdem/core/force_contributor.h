@@ -4,6 +4,7 @@
 #include <fdem/core/nodal_state.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdem
@@ -77,6 +78,13 @@ namespace fdem
     // mean of the two half-step velocities.
     virtual void
     add_damping_dissipation(double)
+    {
+    }
+
+    // Appends other scalar time series of this effect (name, value) for
+    // the CSV beside the energies: crack length, number of contacts, ...
+    virtual void
+    series(std::vector<std::pair<std::string, double>> &) const
     {
     }
 

@@ -12,6 +12,9 @@
 
 namespace fdem
 {
+  class CohesiveInterfaces;
+  class Fragments;
+
   // What a run reports at its end.
   struct RunSummary
   {
@@ -96,9 +99,22 @@ namespace fdem
     // centre is nearest to (X, Y).
     std::array<double, 4>
     stress_near(double X, double Y, unsigned int b) const;
+    // The nodes (in the nodal arrays) of the cell of body b whose
+    // reference centre is nearest to (X, Y).
+    std::vector<unsigned int>
+    cell_nodes_near(double X, double Y, unsigned int b) const;
     // Smallest det F over the mesh.
     double
     min_jacobian() const;
+
+    // The cohesive interfaces of the fracturable bodies (broken or not,
+    // where, cracks, topology version): see cohesive_interfaces.h.
+    const CohesiveInterfaces &
+    cohesive_interfaces() const;
+    // The fragments (connected parts through unbroken interfaces), rebuilt
+    // here if an interface broke since the last call.
+    const Fragments &
+    fragments();
 
     struct Impl;
 
