@@ -365,12 +365,14 @@ namespace fdem
                         "condition: Gmsh physical lines. Each has a "
                         "subsection 'Boundary <name>'.");
       prm.leave_subsection();
+      ContactParameters::declare_lists(prm);
     }
 
     void
     declare_all(ParameterHandler               &prm,
                 const std::vector<std::string> &bodies,
-                const std::vector<std::string> &boundaries)
+                const std::vector<std::string> &boundaries,
+                const ContactParameters::Names &contact)
     {
       SceneParameters::declare(prm);
       TimeParameters::declare(prm);
@@ -389,6 +391,7 @@ namespace fdem
         }
       InitialStateParameters::declare(prm);
       OutputParameters::declare(prm);
+      ContactParameters::declare(prm, contact);
     }
 
     // deal.II's messages carry a banner and a stack trace; keep the line
@@ -445,6 +448,7 @@ namespace fdem
         lists.enter_subsection("Boundaries");
         const auto boundary_names = get_names(lists, "Names");
         lists.leave_subsection();
+        const auto contact_names = ContactParameters::read_lists(lists);
         if (body_names.empty())
           throw InputError("entry 'Bodies/Names' is empty: expected the "
                            "comma-separated names of the bodies (Gmsh "
@@ -452,7 +456,7 @@ namespace fdem
 
         // Second pass: everything, strictly.
         ParameterHandler prm;
-        declare_all(prm, body_names, boundary_names);
+        declare_all(prm, body_names, boundary_names, contact_names);
         {
           std::istringstream in(text);
           prm.parse_input(in, name, "", false);
@@ -475,6 +479,7 @@ namespace fdem
           }
         p.initial_state.parse(prm);
         p.output.parse(prm);
+        p.contact.parse(prm, contact_names);
       }
     catch (const InputError &e)
       {
@@ -505,7 +510,10 @@ namespace fdem
   Parameters::print_all(std::ostream &out)
   {
     ParameterHandler prm;
-    declare_all(prm, {"<name>"}, {"<name>"});
+    declare_all(prm,
+                {"<name>"},
+                {"<name>"},
+                {{"<a>:<b>"}, {"<name>"}, {"<name>"}});
     prm.print_parameters(out, ParameterHandler::Text);
   }
 

@@ -4,6 +4,7 @@
 #include <fdem/core/nodal_state.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdem
@@ -62,6 +63,25 @@ namespace fdem
     damping_ratio_at(double /*omega*/) const
     {
       return 0.;
+    }
+
+    // Upper estimate [1/s^2] of the largest eigenvalue of M^-1 K that this
+    // effect can add in configurations not present at state s (contacts
+    // that form later). The stable step adds it to the power iteration's
+    // eigenvalue (Weyl's inequality: the largest eigenvalue of a sum of
+    // symmetric stiffnesses is at most the sum of the largest ones).
+    virtual double
+    eigenvalue_bound(const NodalState &) const
+    {
+      return 0.;
+    }
+
+    // Appends named scalars to report over time (a CSV column each), e.g.
+    // the slip of a joint.
+    virtual void
+    probes(const NodalState &,
+           std::vector<std::pair<std::string, double>> &) const
+    {
     }
   };
 } // namespace fdem

@@ -8,10 +8,13 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdem
 {
+  class PotentialContactForce;
+
   // What a run reports at its end.
   struct RunSummary
   {
@@ -70,6 +73,14 @@ namespace fdem
     kinetic_energy() const;
     double
     energy_balance_error();
+
+    // The contributors' probes (joint slip, ...), as written to
+    // probes.csv.
+    std::vector<std::pair<std::string, double>>
+    probes() const;
+    // The contact contributor (search, joint points), for tests and tools.
+    const PotentialContactForce &
+    contact() const;
 
     // Probes.
     unsigned int

@@ -1,6 +1,8 @@
 #ifndef fdem_scene_parameters_h
 #define fdem_scene_parameters_h
 
+#include <fdem/scene/contact_parameters.h>
+
 #include <array>
 #include <iosfwd>
 #include <stdexcept>
@@ -146,6 +148,7 @@ namespace fdem
     std::vector<BoundaryParameters> boundaries;
     InitialStateParameters          initial_state;
     OutputParameters                output;
+    ContactParameters               contact;
 
     // Reads a scene file; throws InputError naming the file, the entry and
     // what was expected.

@@ -1,0 +1,194 @@
+#ifndef fdem_discrete_potential_contact_force_h
+#define fdem_discrete_potential_contact_force_h
+
+#include <fdem/core/force_contributor.h>
+#include <fdem/discrete/contact_search.h>
+#include <fdem/discrete/joint_shear_law.h>
+
+#include <array>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fdem
+{
+  // Contact between triangles of different bodies, fragments and rigid
+  // walls: the distributed potential contact force of Munjiza & Andrews
+  // (2000) (Munjiza 2004, ch. 2): each triangle carries the potential
+  // phi = 3 min(barycentric coordinates), and a contactor edge inside a
+  // target triangle takes the force density -p phi n, integrated exactly
+  // (Simpson on the pieces where phi is linear) and applied to the target
+  // nodes through their barycentric coordinates; both triangles of a pair
+  // act as contactor in turn.
+  //
+  // Per contact (a triangle and the group it touches) a history holds the
+  // tangential force of an elastic stick spring capped by tan(phi) times
+  // the normal force (Coulomb, Mahabadi et al. 2010), or by the strength of
+  // the joint shear law on a joint (JointShearLaw), and the largest
+  // normalised overlap a_max of the dissipative impact law of Lisjak &
+  // Grasselli (2010): loading sigma = p a, unloading sigma = A a^B,
+  // A = p a_max^(1-B), applied as the factor (a / a_max)^(B-1) on the
+  // contact's normal force.
+  class PotentialContactForce : public ForceContributor
+  {
+  public:
+    struct Law
+    {
+      double penalty          = 1e9; // p [Pa]
+      double tan_friction     = 0.577;
+      double exponent         = 1; // B
+      double tangential_ratio = 1;
+    };
+
+    ContactSearch &
+    search()
+    {
+      return search_;
+    }
+    const ContactSearch &
+    search() const
+    {
+      return search_;
+    }
+
+    // Owners are bodies and walls (numbered as in ContactSearch).
+    void
+    set_n_owners(unsigned int n);
+    void
+    set_law(unsigned int a, unsigned int b, const Law &law);
+
+    // A joint between two owners. The joint points are the contact
+    // triangles with a free edge whose two nodes are in `edges` (any free
+    // edge if empty), on the side of the owner of lower group.
+    unsigned int
+    add_joint(const std::string                                     &name,
+              const JointShearLaw                                   &law,
+              unsigned int                                           owner_a,
+              unsigned int                                           owner_b,
+              const std::set<std::pair<unsigned int, unsigned int>> &edges);
+
+    std::string
+    name() const override
+    {
+      return "contact";
+    }
+
+    void
+    add_forces(NodalState &s, double dt) override;
+
+    void
+    end_step(const NodalState &s) override;
+
+    void
+    energy(const NodalState &s, std::vector<EnergyTerm> &terms) const override;
+
+    double
+    eigenvalue_bound(const NodalState &s) const override;
+
+    void
+    probes(const NodalState                            &s,
+           std::vector<std::pair<std::string, double>> &out) const override;
+
+    // Figures of the last step, for tests and benchmarks.
+    unsigned int
+    n_active_pairs() const
+    {
+      return active_pairs;
+    }
+    // Total normal and tangential force magnitudes of the last step.
+    double
+    total_normal_force() const
+    {
+      return sum_normal;
+    }
+
+    struct JointState
+    {
+      std::string                                     name;
+      JointShearLaw                                   law;
+      unsigned int                                    owner_a, owner_b;
+      std::set<std::pair<unsigned int, unsigned int>> edges;
+    };
+    // Per joint point: its joint, contact length, accumulated plastic slip,
+    // and the last tangential and normal force.
+    struct JointPoint
+    {
+      unsigned int joint;
+      unsigned int owner, cell;
+      double       length;
+      double       slip  = 0;
+      double       shear = 0, normal = 0;
+      bool         in_contact = false;
+    };
+    const std::vector<JointPoint> &
+    joint_points() const
+    {
+      return joint_points_;
+    }
+    // Shear displacement u = slip + |T| / k_t of a joint point [m].
+    double
+    joint_displacement(const JointPoint &jp) const;
+
+  private:
+    struct Key
+    {
+      unsigned int owner, cell, group;
+      bool
+      operator<(const Key &o) const
+      {
+        return owner < o.owner ||
+               (owner == o.owner &&
+                (cell < o.cell || (cell == o.cell && group < o.group)));
+      }
+    };
+    struct History
+    {
+      double T     = 0; // tangential force [N/m], along the contact tangent
+      double a_max = 0; // largest normalised overlap
+      double k     = 0; // stiffness of the stick spring [N/m^2]
+    };
+    struct Pending
+    {
+      History h;
+      double  friction = 0, joint = 0, slip = 0;
+      double  normal      = 0;
+      int     joint_point = -1;
+      bool    active      = false;
+    };
+
+    void
+    prepare_triangles(const NodalState &s);
+    void
+    rebuild_keys();
+
+    ContactSearch           search_;
+    unsigned int            n_owners = 0;
+    std::vector<Law>        laws; // n_owners^2
+    std::vector<JointState> joints;
+    std::vector<JointPoint> joint_points_;
+
+    // Per contact triangle (aligned with search_.triangles()).
+    std::vector<double> tri_length, tri_height;
+    std::vector<int>    tri_joint_point;
+    unsigned long       prepared_for = static_cast<unsigned long>(-1);
+    unsigned long       keys_for     = static_cast<unsigned long>(-1);
+
+    // Contacts: runs of candidates with the same first triangle and group.
+    std::vector<Key>          keys;
+    std::vector<unsigned int> key_begin; // into candidates, n_keys + 1
+    std::vector<History>      history;
+    std::vector<Pending>      pending;
+
+    // Impact law: nodal forces removed by the unloading factor this step,
+    // whose work over the step is the impact dissipation.
+    std::vector<std::pair<unsigned int, std::array<double, 2>>> removed;
+    double                                                      last_dt = 0;
+
+    double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0;
+    unsigned int active_pairs = 0;
+    double       sum_normal   = 0;
+  };
+} // namespace fdem
+
+#endif

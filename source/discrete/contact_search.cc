@@ -1,0 +1,272 @@
+#include <fdem/discrete/contact_search.h>
+#include <fdem/fe/body.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace fdem
+{
+  void
+  ContactSearch::set_n_nodes(const unsigned int n)
+  {
+    n_nodes = n;
+    dirty   = true;
+  }
+
+  unsigned int
+  ContactSearch::add_rigid_point(const double x, const double y)
+  {
+    rigid_x.push_back(x);
+    rigid_y.push_back(y);
+    dirty = true;
+    return n_nodes + rigid_x.size() - 1;
+  }
+
+  void
+  ContactSearch::add_body(const Body &body)
+  {
+    const auto       &tria = body.triangulation;
+    std::vector<bool> on_boundary(tria.n_vertices(), false);
+    std::set<std::pair<unsigned int, unsigned int>> boundary_edges;
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->at_boundary(f))
+          {
+            const unsigned int a = cell->face(f)->vertex_index(0);
+            const unsigned int b = cell->face(f)->vertex_index(1);
+            on_boundary[a] = on_boundary[b] = true;
+            boundary_edges.insert({std::min(a, b), std::max(a, b)});
+          }
+    const auto           &V = tria.get_vertices();
+    std::vector<Triangle> tris;
+    for (const auto &cell : tria.active_cell_iterators())
+      {
+        bool touches = false;
+        for (const unsigned int v : cell->vertex_indices())
+          touches = touches || on_boundary[cell->vertex_index(v)];
+        if (!touches)
+          continue;
+        const unsigned int c     = cell->active_cell_index();
+        const auto        &nodes = body.cell_nodes[c];
+        // Local vertex triples: the triangle itself, or the two halves of
+        // a quadrilateral (deal.II numbers its vertices lexicographically).
+        std::vector<std::array<unsigned int, 3>> halves;
+        if (body.simplex)
+          halves.push_back({{0, 1, 2}});
+        else
+          {
+            halves.push_back({{0, 1, 3}});
+            halves.push_back({{0, 3, 2}});
+          }
+        for (unsigned int h = 0; h < halves.size(); ++h)
+          {
+            auto         lv    = halves[h];
+            const auto   p0    = V[cell->vertex_index(lv[0])];
+            const auto   p1    = V[cell->vertex_index(lv[1])];
+            const auto   p2    = V[cell->vertex_index(lv[2])];
+            const double area2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) -
+                                 (p2[0] - p0[0]) * (p1[1] - p0[1]);
+            if (area2 < 0)
+              std::swap(lv[1], lv[2]);
+            Triangle t;
+            t.owner = body.index;
+            t.cell  = 2 * c + h;
+            t.group = group_of(body.index, 0);
+            for (unsigned int e = 0; e < 3; ++e)
+              {
+                t.point[e]           = body.first_node + nodes[lv[e]];
+                const unsigned int a = cell->vertex_index(lv[e]);
+                const unsigned int b = cell->vertex_index(lv[(e + 1) % 3]);
+                if (boundary_edges.count({std::min(a, b), std::max(a, b)}))
+                  t.free_edges |= (1u << e);
+              }
+            tris.push_back(t);
+          }
+      }
+    add_triangles(tris);
+  }
+
+  void
+  ContactSearch::add_triangles(const std::vector<Triangle> &tris)
+  {
+    triangles_.insert(triangles_.end(), tris.begin(), tris.end());
+    dirty = true;
+    ++version_;
+  }
+
+  void
+  ContactSearch::set_triangles(const unsigned int           owner,
+                               const std::vector<Triangle> &tris)
+  {
+    triangles_.erase(std::remove_if(triangles_.begin(),
+                                    triangles_.end(),
+                                    [owner](const Triangle &t) {
+                                      return !t.rigid && t.owner == owner;
+                                    }),
+                     triangles_.end());
+    add_triangles(tris);
+  }
+
+  bool
+  ContactSearch::update(const NodalState &s)
+  {
+    if (!dirty && buffer > 0)
+      {
+        const double limit = 0.25 * buffer * buffer;
+        bool         moved = false;
+        for (std::size_t k = 0; k < moving.size() && !moved; ++k)
+          {
+            const unsigned int i  = moving[k];
+            const double       dx = s.x[i] - x_built[k];
+            const double       dy = s.y[i] - y_built[k];
+            moved                 = dx * dx + dy * dy > limit;
+          }
+        if (!moved)
+          return false;
+      }
+    rebuild(s);
+    return true;
+  }
+
+  void
+  ContactSearch::rebuild(const NodalState &s)
+  {
+    ++rebuilds;
+    dirty                = false;
+    const std::size_t nt = triangles_.size();
+    candidates_.clear();
+
+    // Nodes whose motion is watched.
+    {
+      std::vector<bool> seen(n_nodes, false);
+      moving.clear();
+      for (const auto &t : triangles_)
+        for (const unsigned int p : t.point)
+          if (p < n_nodes && !seen[p])
+            {
+              seen[p] = true;
+              moving.push_back(p);
+            }
+      x_built.resize(moving.size());
+      y_built.resize(moving.size());
+    }
+    for (std::size_t k = 0; k < moving.size(); ++k)
+      {
+        x_built[k] = s.x[moving[k]];
+        y_built[k] = s.y[moving[k]];
+      }
+    if (nt < 2)
+      return;
+
+    // Boxes grown by half the buffer.
+    const double m = 0.5 * buffer;
+    box.resize(4 * nt);
+    double xmin = std::numeric_limits<double>::max(), ymin = xmin;
+    double xmax = -xmin, ymax = -xmin, D = 0;
+    for (std::size_t i = 0; i < nt; ++i)
+      {
+        double      b[4] = {xmin, xmax, ymin, ymax};
+        const auto &t    = triangles_[i];
+        for (const unsigned int p : t.point)
+          {
+            const double x = px(s, p), y = py(s, p);
+            b[0] = std::min(b[0], x);
+            b[1] = std::max(b[1], x);
+            b[2] = std::min(b[2], y);
+            b[3] = std::max(b[3], y);
+          }
+        b[0] -= m;
+        b[1] += m;
+        b[2] -= m;
+        b[3] += m;
+        std::copy(b, b + 4, box.begin() + 4 * i);
+        D    = std::max({D, b[1] - b[0], b[3] - b[2]});
+        xmin = std::min(xmin, b[0]);
+        xmax = std::max(xmax, b[1]);
+        ymin = std::min(ymin, b[2]);
+        ymax = std::max(ymax, b[3]);
+      }
+    // Cell size: the largest box, grown if the grid would have many more
+    // cells than triangles (which keeps the cost linear in nt).
+    double       h  = D;
+    unsigned int nx = 1, ny = 1;
+    for (;;)
+      {
+        nx = static_cast<unsigned int>((xmax - xmin) / h) + 1;
+        ny = static_cast<unsigned int>((ymax - ymin) / h) + 1;
+        if (double(nx) * ny <= 4. * nt + 64)
+          break;
+        h *= 1.5;
+      }
+    const unsigned int none = std::numeric_limits<unsigned int>::max();
+    head.assign(std::size_t(nx) * ny, none);
+    next.assign(nt, none);
+    std::vector<unsigned int> cell_of(nt);
+    for (std::size_t i = 0; i < nt; ++i)
+      {
+        const double       cx = 0.5 * (box[4 * i] + box[4 * i + 1]);
+        const double       cy = 0.5 * (box[4 * i + 2] + box[4 * i + 3]);
+        const unsigned int ix =
+          std::min(nx - 1, static_cast<unsigned int>((cx - xmin) / h));
+        const unsigned int iy =
+          std::min(ny - 1, static_cast<unsigned int>((cy - ymin) / h));
+        cell_of[i]       = iy * nx + ix;
+        next[i]          = head[cell_of[i]];
+        head[cell_of[i]] = i;
+      }
+    // Centres of two overlapping boxes are less than h apart in x and in
+    // y, so the partner is in one of the 3 x 3 cells around.
+    std::vector<std::pair<unsigned int, unsigned int>> found;
+    for (std::size_t i = 0; i < nt; ++i)
+      {
+        const unsigned int ix = cell_of[i] % nx, iy = cell_of[i] / nx;
+        const auto        &ti = triangles_[i];
+        for (unsigned int jy = (iy > 0 ? iy - 1 : 0);
+             jy <= std::min(ny - 1, iy + 1);
+             ++jy)
+          for (unsigned int jx = (ix > 0 ? ix - 1 : 0);
+               jx <= std::min(nx - 1, ix + 1);
+               ++jx)
+            for (unsigned int j = head[jy * nx + jx]; j != none; j = next[j])
+              {
+                if (j <= i)
+                  continue;
+                const auto &tj = triangles_[j];
+                if (ti.group == tj.group || (ti.rigid && tj.rigid))
+                  continue;
+                if (box[4 * i] > box[4 * j + 1] ||
+                    box[4 * j] > box[4 * i + 1] ||
+                    box[4 * i + 2] > box[4 * j + 3] ||
+                    box[4 * j + 2] > box[4 * i + 3])
+                  continue;
+                if (ti.group < tj.group)
+                  found.emplace_back(i, j);
+                else
+                  found.emplace_back(j, i);
+              }
+      }
+    // Order by first triangle (counting sort), then by the group of the
+    // second within the short run of each first triangle.
+    std::vector<unsigned int> start(nt + 1, 0);
+    for (const auto &p : found)
+      ++start[p.first + 1];
+    for (std::size_t i = 0; i < nt; ++i)
+      start[i + 1] += start[i];
+    candidates_.resize(found.size());
+    {
+      std::vector<unsigned int> pos(start.begin(), start.end() - 1);
+      for (const auto &p : found)
+        candidates_[pos[p.first]++] = p;
+    }
+    for (std::size_t i = 0; i < nt; ++i)
+      std::sort(candidates_.begin() + start[i],
+                candidates_.begin() + start[i + 1],
+                [this](const auto &a, const auto &b) {
+                  const unsigned int ga = triangles_[a.second].group;
+                  const unsigned int gb = triangles_[b.second].group;
+                  return ga < gb || (ga == gb && a.second < b.second);
+                });
+  }
+} // namespace fdem

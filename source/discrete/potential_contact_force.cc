@@ -1,0 +1,745 @@
+#include <fdem/discrete/potential_contact_force.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace fdem
+{
+  namespace
+  {
+    inline double
+    cross(const double *o, const double *a, const double *b)
+    {
+      return (a[0] - o[0]) * (b[1] - o[1]) - (b[0] - o[0]) * (a[1] - o[1]);
+    }
+
+    // Barycentric coordinates of P in the counter-clockwise triangle T,
+    // clipped to [0, 1] (P is in the overlap of two triangles, so only
+    // round-off takes it outside).
+    inline void
+    barycentric(const double T[3][2], const double *P, double b[3])
+    {
+      const double area2 = cross(T[0], T[1], T[2]);
+      double       sum   = 0;
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          b[j] = std::max(0., cross(P, T[(j + 1) % 3], T[(j + 2) % 3]) / area2);
+          sum += b[j];
+        }
+      for (unsigned int j = 0; j < 3; ++j)
+        b[j] = sum > 0 ? b[j] / sum : 1. / 3;
+    }
+
+    // Along the contactor edge A + s (B - A), s in [0, 1], the potential of
+    // the target triangle T (counter-clockwise) is phi = 3 min_j b_j, b_j
+    // its barycentric coordinates, linear in s. Integrates phi (1 - s),
+    // phi s and phi b_j over the part of the edge inside T. phi is linear
+    // between the points where two b_j are equal, so Simpson's rule on those
+    // pieces is exact for the quadratic integrands.
+    bool
+    edge_integrals(const double *A,
+                   const double *B,
+                   const double  T[3][2],
+                   double       &I0,
+                   double       &I1,
+                   double        Ib[3])
+    {
+      const double area2 = cross(T[0], T[1], T[2]);
+      if (!(area2 > 0))
+        return false;
+      double bA[3], bB[3], d[3];
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          const unsigned int k = (j + 1) % 3, l = (j + 2) % 3;
+          bA[j] = cross(A, T[k], T[l]) / area2;
+          bB[j] = cross(B, T[k], T[l]) / area2;
+          d[j]  = bB[j] - bA[j];
+        }
+      double s0 = 0, s1 = 1;
+      for (unsigned int j = 0; j < 3; ++j)
+        if (d[j] == 0)
+          {
+            if (bA[j] < 0)
+              return false;
+          }
+        else
+          {
+            const double sc = -bA[j] / d[j];
+            if (d[j] > 0)
+              s0 = std::max(s0, sc);
+            else
+              s1 = std::min(s1, sc);
+          }
+      if (!(s1 > s0))
+        return false;
+      double       br[5];
+      unsigned int n = 0;
+      br[n++]        = s0;
+      for (unsigned int j = 0; j < 3; ++j)
+        for (unsigned int k = j + 1; k < 3; ++k)
+          {
+            const double den = d[j] - d[k];
+            if (den != 0)
+              {
+                const double sc = (bA[k] - bA[j]) / den;
+                if (sc > s0 && sc < s1)
+                  br[n++] = sc;
+              }
+          }
+      br[n++] = s1;
+      for (unsigned int i = 1; i < n; ++i)
+        for (unsigned int j = i; j > 0 && br[j] < br[j - 1]; --j)
+          std::swap(br[j], br[j - 1]);
+      I0 = I1 = Ib[0] = Ib[1] = Ib[2] = 0;
+      for (unsigned int q = 0; q + 1 < n; ++q)
+        {
+          const double sa = br[q], sb = br[q + 1];
+          if (!(sb > sa))
+            continue;
+          const double h     = (sb - sa) / 6;
+          const double sp[3] = {sa, 0.5 * (sa + sb), sb};
+          const double wp[3] = {h, 4 * h, h};
+          for (unsigned int r = 0; r < 3; ++r)
+            {
+              const double s = sp[r];
+              double       b[3];
+              for (unsigned int j = 0; j < 3; ++j)
+                b[j] = bA[j] + s * d[j];
+              const double phi = 3 * std::max(0., std::min({b[0], b[1], b[2]}));
+              const double w   = wp[r] * phi;
+              I0 += w * (1 - s);
+              I1 += w * s;
+              for (unsigned int j = 0; j < 3; ++j)
+                Ib[j] += w * b[j];
+            }
+        }
+      return I0 + I1 > 0;
+    }
+
+    // The normal force of one pair of triangles: the first three points are
+    // the contactor c, the last three the target t; each acts as contactor
+    // with its free edges in turn. f: forces on the six points; F: their sum
+    // on c; P: the force-weighted point of application; w: the total force
+    // magnitude sum.
+    struct PairForce
+    {
+      double       f[6][2];
+      double       F[2];
+      double       P[2];
+      double       w;
+      unsigned int target;
+      double       bc[3], bt[3];
+    };
+
+    bool
+    pair_force(const double        X[6][2],
+               const unsigned char free_c,
+               const unsigned char free_t,
+               const double        p,
+               PairForce          &out)
+    {
+      for (auto &f : out.f)
+        f[0] = f[1] = 0;
+      double wsum = 0, Px = 0, Py = 0;
+      for (unsigned int dir = 0; dir < 2; ++dir)
+        {
+          const unsigned int  oc   = dir ? 3 : 0;
+          const unsigned int  ot   = dir ? 0 : 3;
+          const unsigned char mask = dir ? free_t : free_c;
+          if (!mask)
+            continue;
+          const double T[3][2] = {{X[ot][0], X[ot][1]},
+                                  {X[ot + 1][0], X[ot + 1][1]},
+                                  {X[ot + 2][0], X[ot + 2][1]}};
+          for (unsigned int e = 0; e < 3; ++e)
+            {
+              if (!(mask & (1u << e)))
+                continue;
+              const unsigned int a = oc + e, b = oc + (e + 1) % 3;
+              double             I0, I1, Ib[3];
+              if (!edge_integrals(X[a], X[b], T, I0, I1, Ib))
+                continue;
+              // L n, n the outward normal of the counter-clockwise edge.
+              const double nx = X[b][1] - X[a][1];
+              const double ny = -(X[b][0] - X[a][0]);
+              out.f[a][0] -= p * I0 * nx;
+              out.f[a][1] -= p * I0 * ny;
+              out.f[b][0] -= p * I1 * nx;
+              out.f[b][1] -= p * I1 * ny;
+              for (unsigned int j = 0; j < 3; ++j)
+                {
+                  out.f[ot + j][0] += p * Ib[j] * nx;
+                  out.f[ot + j][1] += p * Ib[j] * ny;
+                }
+              const double w  = p * std::hypot(nx, ny) * (I0 + I1);
+              const double sb = I1 / (I0 + I1);
+              Px += w * (X[a][0] + sb * (X[b][0] - X[a][0]));
+              Py += w * (X[a][1] + sb * (X[b][1] - X[a][1]));
+              wsum += w;
+            }
+        }
+      if (!(wsum > 0))
+        return false;
+      out.F[0] = out.f[0][0] + out.f[1][0] + out.f[2][0];
+      out.F[1] = out.f[0][1] + out.f[1][1] + out.f[2][1];
+      out.P[0] = Px / wsum;
+      out.P[1] = Py / wsum;
+      out.w    = wsum;
+      return true;
+    }
+
+    // Sutherland-Hodgman: the part of polygon `poly` inside the
+    // counter-clockwise triangle S.
+    std::vector<std::array<double, 2>>
+    clip(std::vector<std::array<double, 2>> poly, const double S[3][2])
+    {
+      for (unsigned int e = 0; e < 3 && !poly.empty(); ++e)
+        {
+          const double                      *a = S[e], *b = S[(e + 1) % 3];
+          std::vector<std::array<double, 2>> out;
+          for (std::size_t i = 0; i < poly.size(); ++i)
+            {
+              const auto  &P  = poly[i];
+              const auto  &Q  = poly[(i + 1) % poly.size()];
+              const double dp = cross(a, b, P.data());
+              const double dq = cross(a, b, Q.data());
+              if (dp >= 0)
+                out.push_back(P);
+              if ((dp >= 0) != (dq >= 0))
+                {
+                  const double r = dp / (dp - dq);
+                  out.push_back(
+                    {{P[0] + r * (Q[0] - P[0]), P[1] + r * (Q[1] - P[1])}});
+                }
+            }
+          poly = std::move(out);
+        }
+      return poly;
+    }
+
+    // Integral of the potential of T over the overlap of C and T: on the
+    // sub-triangle of T made of edge (T[i+1], T[i+2]) and the centroid,
+    // phi = 3 b_i is linear, so the integral is the clipped area times
+    // phi at the centroid of the clipped polygon.
+    double
+    overlap_potential(const double C[3][2], const double T[3][2])
+    {
+      const double G[2] = {(T[0][0] + T[1][0] + T[2][0]) / 3,
+                           (T[0][1] + T[1][1] + T[2][1]) / 3};
+      double       sum  = 0;
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          const unsigned int k = (i + 1) % 3, l = (i + 2) % 3;
+          const double       S[3][2] = {{T[k][0], T[k][1]},
+                                        {T[l][0], T[l][1]},
+                                        {G[0], G[1]}};
+          const auto         poly    = clip({{{C[0][0], C[0][1]}},
+                                             {{C[1][0], C[1][1]}},
+                                             {{C[2][0], C[2][1]}}},
+                                 S);
+          if (poly.size() < 3)
+            continue;
+          double a = 0, cx = 0, cy = 0;
+          for (std::size_t j = 1; j + 1 < poly.size(); ++j)
+            {
+              const double t =
+                0.5 * cross(poly[0].data(), poly[j].data(), poly[j + 1].data());
+              a += t;
+              cx += t * (poly[0][0] + poly[j][0] + poly[j + 1][0]) / 3;
+              cy += t * (poly[0][1] + poly[j][1] + poly[j + 1][1]) / 3;
+            }
+          if (!(a > 0))
+            continue;
+          const double P[2] = {cx / a, cy / a};
+          sum += a * 3 *
+                 std::max(0., cross(P, T[k], T[l]) / cross(T[0], T[1], T[2]));
+        }
+      return sum;
+    }
+  } // namespace
+
+  void
+  PotentialContactForce::set_n_owners(const unsigned int n)
+  {
+    n_owners = n;
+    laws.assign(n * n, Law());
+  }
+
+  void
+  PotentialContactForce::set_law(const unsigned int a,
+                                 const unsigned int b,
+                                 const Law         &law)
+  {
+    laws[a * n_owners + b] = law;
+    laws[b * n_owners + a] = law;
+  }
+
+  unsigned int
+  PotentialContactForce::add_joint(
+    const std::string                                     &name,
+    const JointShearLaw                                   &law,
+    const unsigned int                                     owner_a,
+    const unsigned int                                     owner_b,
+    const std::set<std::pair<unsigned int, unsigned int>> &edges)
+  {
+    joints.push_back({name,
+                      law,
+                      std::min(owner_a, owner_b),
+                      std::max(owner_a, owner_b),
+                      edges});
+    prepared_for = static_cast<unsigned long>(-1);
+    return joints.size() - 1;
+  }
+
+  double
+  PotentialContactForce::joint_displacement(const JointPoint &jp) const
+  {
+    return jp.slip + std::abs(jp.shear) /
+                       (joints[jp.joint].law.tangential_penalty * jp.length);
+  }
+
+  void
+  PotentialContactForce::prepare_triangles(const NodalState &s)
+  {
+    if (prepared_for == search_.version())
+      return;
+    prepared_for     = search_.version();
+    const auto &tris = search_.triangles();
+    const auto  nt   = tris.size();
+    tri_length.assign(nt, 0);
+    tri_height.assign(nt, 0);
+    tri_joint_point.assign(nt, -1);
+    std::map<std::pair<unsigned int, unsigned int>, unsigned int> old;
+    for (unsigned int k = 0; k < joint_points_.size(); ++k)
+      old[{joint_points_[k].owner, joint_points_[k].cell}] = k;
+    std::vector<JointPoint> kept;
+    for (std::size_t i = 0; i < nt; ++i)
+      {
+        const auto &t = tris[i];
+        double      L[3];
+        double      X[3][2];
+        for (unsigned int e = 0; e < 3; ++e)
+          {
+            const unsigned int p = t.point[e];
+            X[e][0]              = search_.reference_px(s, p);
+            X[e][1]              = search_.reference_py(s, p);
+          }
+        double longest = 0, free_length = 0;
+        for (unsigned int e = 0; e < 3; ++e)
+          {
+            L[e]    = std::hypot(X[(e + 1) % 3][0] - X[e][0],
+                              X[(e + 1) % 3][1] - X[e][1]);
+            longest = std::max(longest, L[e]);
+            if (t.free_edges & (1u << e))
+              free_length += L[e];
+          }
+        tri_length[i] = free_length > 0 ? free_length : longest;
+        tri_height[i] = cross(X[0], X[1], X[2]) / longest;
+        for (unsigned int j = 0; j < joints.size(); ++j)
+          {
+            const auto &J = joints[j];
+            if (t.rigid || t.owner != J.owner_a || !t.free_edges)
+              continue;
+            double length = 0;
+            for (unsigned int e = 0; e < 3; ++e)
+              {
+                if (!(t.free_edges & (1u << e)))
+                  continue;
+                const unsigned int a = t.point[e], b = t.point[(e + 1) % 3];
+                if (J.edges.empty() || J.edges.count({a, b}) ||
+                    J.edges.count({b, a}))
+                  length += L[e];
+              }
+            if (length == 0)
+              continue;
+            JointPoint jp;
+            const auto it = old.find({t.owner, t.cell});
+            if (it != old.end())
+              jp = joint_points_[it->second];
+            jp.joint           = j;
+            jp.owner           = t.owner;
+            jp.cell            = t.cell;
+            jp.length          = length;
+            tri_joint_point[i] = kept.size();
+            kept.push_back(jp);
+            break;
+          }
+      }
+    joint_points_ = std::move(kept);
+    keys_for      = static_cast<unsigned long>(-1);
+  }
+
+  void
+  PotentialContactForce::rebuild_keys()
+  {
+    keys_for                                        = search_.n_rebuilds();
+    const auto                               &tris  = search_.triangles();
+    const auto                               &cands = search_.candidates();
+    std::vector<std::pair<Key, unsigned int>> old;
+    old.reserve(keys.size());
+    for (unsigned int k = 0; k < keys.size(); ++k)
+      old.emplace_back(keys[k], k);
+    std::sort(old.begin(), old.end(), [](const auto &a, const auto &b) {
+      return a.first < b.first;
+    });
+    const auto old_history = history;
+    keys.clear();
+    key_begin.clear();
+    history.clear();
+    for (unsigned int q = 0; q < cands.size(); ++q)
+      {
+        const auto &c = tris[cands[q].first];
+        const Key   key{c.owner, c.cell, tris[cands[q].second].group};
+        if (q == 0 || cands[q].first != cands[q - 1].first ||
+            tris[cands[q - 1].second].group != key.group)
+          {
+            keys.push_back(key);
+            key_begin.push_back(q);
+            const auto it = std::lower_bound(old.begin(),
+                                             old.end(),
+                                             key,
+                                             [](const auto &a, const Key &k) {
+                                               return a.first < k;
+                                             });
+            history.push_back(it != old.end() && !(key < it->first) ?
+                                old_history[it->second] :
+                                History());
+          }
+      }
+    key_begin.push_back(cands.size());
+    pending.assign(keys.size(), Pending());
+  }
+
+  void
+  PotentialContactForce::add_forces(NodalState &s, const double dt)
+  {
+    prepare_triangles(s);
+    if (search_.update(s) || keys_for != search_.n_rebuilds())
+      rebuild_keys();
+    last_dt = dt;
+    removed.clear();
+    active_pairs = 0;
+    sum_normal   = 0;
+
+    const auto        &tris  = search_.triangles();
+    const auto        &cands = search_.candidates();
+    const unsigned int nn    = search_.n_nodes_total();
+    double            *fx = s.fx.data(), *fy = s.fy.data();
+    auto               vel = [&](const unsigned int p, const unsigned int d) {
+      return p < nn ? (d ? s.vy[p] : s.vx[p]) : 0.;
+    };
+    auto add = [&](const unsigned int p, const double gx, const double gy) {
+      if (p < nn)
+        {
+          fx[p] += gx;
+          fy[p] += gy;
+        }
+    };
+
+    std::vector<PairForce> pf;
+    pf.reserve(16);
+    for (unsigned int k = 0; k < keys.size(); ++k)
+      {
+        Pending       &pd     = pending[k];
+        const History &old    = history[k];
+        pd                    = Pending();
+        const unsigned int ci = cands[key_begin[k]].first;
+        const auto        &tc = tris[ci];
+        double             X[6][2];
+        for (unsigned int i = 0; i < 3; ++i)
+          {
+            X[i][0] = search_.px(s, tc.point[i]);
+            X[i][1] = search_.py(s, tc.point[i]);
+          }
+        const double cb[4] = {std::min({X[0][0], X[1][0], X[2][0]}),
+                              std::max({X[0][0], X[1][0], X[2][0]}),
+                              std::min({X[0][1], X[1][1], X[2][1]}),
+                              std::max({X[0][1], X[1][1], X[2][1]})};
+        pf.clear();
+        double       N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
+        unsigned int other = 0;
+        for (unsigned int q = key_begin[k]; q < key_begin[k + 1]; ++q)
+          {
+            const unsigned int tj = cands[q].second;
+            const auto        &tt = tris[tj];
+            for (unsigned int i = 0; i < 3; ++i)
+              {
+                X[3 + i][0] = search_.px(s, tt.point[i]);
+                X[3 + i][1] = search_.py(s, tt.point[i]);
+              }
+            if (std::max({X[3][0], X[4][0], X[5][0]}) < cb[0] ||
+                std::min({X[3][0], X[4][0], X[5][0]}) > cb[1] ||
+                std::max({X[3][1], X[4][1], X[5][1]}) < cb[2] ||
+                std::min({X[3][1], X[4][1], X[5][1]}) > cb[3])
+              continue;
+            const Law &law = laws[tc.owner * n_owners + tt.owner];
+            PairForce  r;
+            if (!pair_force(X, tc.free_edges, tt.free_edges, law.penalty, r))
+              continue;
+            if (pf.empty())
+              other = tt.owner;
+            r.target              = tj;
+            const double Tc[3][2] = {{X[0][0], X[0][1]},
+                                     {X[1][0], X[1][1]},
+                                     {X[2][0], X[2][1]}};
+            const double Tt[3][2] = {{X[3][0], X[3][1]},
+                                     {X[4][0], X[4][1]},
+                                     {X[5][0], X[5][1]}};
+            barycentric(Tc, r.P, r.bc);
+            barycentric(Tt, r.P, r.bt);
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                double v = 0;
+                for (unsigned int i = 0; i < 3; ++i)
+                  v += r.bc[i] * vel(tc.point[i], d) -
+                       r.bt[i] * vel(tt.point[i], d);
+                vr[d] += r.w * v;
+              }
+            N[0] += r.F[0];
+            N[1] += r.F[1];
+            wsum += r.w;
+            pf.push_back(r);
+          }
+        const int jp =
+          tri_joint_point[ci] >= 0 &&
+              joints[joint_points_[tri_joint_point[ci]].joint].owner_b ==
+                other ?
+            tri_joint_point[ci] :
+            -1;
+        if (pf.empty())
+          {
+            // Contact lost: the energy of the stick spring is released.
+            if (old.T != 0)
+              (tri_joint_point[ci] >= 0 ? pd.joint : pd.friction) =
+                0.5 * old.T * old.T / old.k;
+            pd.joint_point = tri_joint_point[ci];
+            continue;
+          }
+        pd.active      = true;
+        pd.joint_point = jp;
+        const Law &law = laws[tc.owner * n_owners + other];
+        active_pairs += pf.size();
+        const double Nn = std::hypot(N[0], N[1]);
+        const double nx = Nn > 0 ? N[0] / Nn : 0, ny = Nn > 0 ? N[1] / Nn : 0;
+        const double tx = -ny, ty = nx;
+
+        // Dissipative impact law on the normalised overlap a.
+        const double a     = Nn / (law.penalty * tri_length[ci]);
+        double       scale = 1;
+        pd.h.a_max         = std::max(a, old.a_max);
+        if (a < old.a_max && law.exponent != 1)
+          scale = std::pow(a / old.a_max, law.exponent - 1);
+        const double normal = scale * Nn;
+        pd.normal           = normal;
+        sum_normal += normal;
+
+        // Tangential stick spring, capped by Coulomb or by the joint law.
+        double kt, Tmax;
+        if (jp >= 0)
+          {
+            const auto &J = joints[joint_points_[jp].joint];
+            const auto  L = joint_points_[jp].length;
+            kt            = J.law.tangential_penalty * L;
+            const double u =
+              joint_points_[jp].slip + (old.k > 0 ? std::abs(old.T) / kt : 0);
+            Tmax = J.law.strength(normal / L, u) * L;
+          }
+        else
+          {
+            kt = law.tangential_ratio * 3 * law.penalty * tri_length[ci] /
+                 tri_height[ci];
+            Tmax = law.tan_friction * normal;
+          }
+        const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
+        // A change of stiffness (a new joint point length) rescales the
+        // spring at constant elastic displacement.
+        const double T0 = old.k > 0 ? old.T * kt / old.k : 0;
+        const double Tt = T0 - kt * du;
+        double       T  = Tt;
+        if (std::abs(Tt) > Tmax)
+          {
+            T                                  = std::copysign(Tmax, Tt);
+            const double diss                  = 0.5 * (Tt * Tt - T * T) / kt;
+            (jp >= 0 ? pd.joint : pd.friction) = diss;
+            pd.slip                            = std::abs(Tt - T) / kt;
+          }
+        pd.h.T = T;
+        pd.h.k = kt;
+
+        for (const auto &r : pf)
+          {
+            const auto  &tt = tris[r.target];
+            const double om = r.w / wsum;
+            for (unsigned int i = 0; i < 6; ++i)
+              {
+                const unsigned int p = i < 3 ? tc.point[i] : tt.point[i - 3];
+                add(p, scale * r.f[i][0], scale * r.f[i][1]);
+                if (scale < 1 && p < nn)
+                  removed.push_back(
+                    {p, {{(1 - scale) * r.f[i][0], (1 - scale) * r.f[i][1]}}});
+              }
+            const double gx = om * T * tx, gy = om * T * ty;
+            for (unsigned int i = 0; i < 3; ++i)
+              {
+                add(tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
+                add(tt.point[i], -r.bt[i] * gx, -r.bt[i] * gy);
+              }
+          }
+      }
+  }
+
+  void
+  PotentialContactForce::end_step(const NodalState &s)
+  {
+    for (auto &jp : joint_points_)
+      jp.in_contact = false;
+    for (unsigned int k = 0; k < keys.size(); ++k)
+      {
+        const Pending &pd = pending[k];
+        history[k]        = pd.h;
+        dissipated_friction += pd.friction;
+        dissipated_joint += pd.joint;
+        if (pd.joint_point >= 0 && pd.active)
+          {
+            auto &jp = joint_points_[pd.joint_point];
+            jp.slip += pd.slip;
+            jp.shear      = pd.h.T;
+            jp.normal     = pd.normal;
+            jp.in_contact = true;
+          }
+      }
+    for (const auto &[p, g] : removed)
+      dissipated_impact += (g[0] * s.vx[p] + g[1] * s.vy[p]) * last_dt;
+  }
+
+  void
+  PotentialContactForce::energy(const NodalState        &s,
+                                std::vector<EnergyTerm> &terms) const
+  {
+    const auto &tris  = search_.triangles();
+    const auto &cands = search_.candidates();
+    double      En    = 0;
+    for (const auto &[i, j] : cands)
+      {
+        const auto &tc = tris[i], &tt = tris[j];
+        double      C[3][2], T[3][2];
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            C[k][0] = search_.px(s, tc.point[k]);
+            C[k][1] = search_.py(s, tc.point[k]);
+            T[k][0] = search_.px(s, tt.point[k]);
+            T[k][1] = search_.py(s, tt.point[k]);
+          }
+        const double p = laws[tc.owner * n_owners + tt.owner].penalty;
+        if (tc.free_edges)
+          En += p * overlap_potential(C, T);
+        if (tt.free_edges)
+          En += p * overlap_potential(T, C);
+      }
+    double Et = 0;
+    for (const auto &h : history)
+      if (h.k > 0)
+        Et += 0.5 * h.T * h.T / h.k;
+    terms.push_back({"contact normal", En, EnergyTerm::stored});
+    terms.push_back({"contact tangential", Et, EnergyTerm::stored});
+    terms.push_back({"friction", dissipated_friction, EnergyTerm::dissipated});
+    terms.push_back({"impact", dissipated_impact, EnergyTerm::dissipated});
+    terms.push_back({"joint", dissipated_joint, EnergyTerm::dissipated});
+  }
+
+  double
+  PotentialContactForce::eigenvalue_bound(const NodalState &s) const
+  {
+    // A node pressed a distance d into a triangle of altitude h takes
+    // p L d / h from its own free edges (L their length) and about as much
+    // from the target's edges inside its cells; a node between two contacts
+    // twice that. The stick springs add up to ratio 3 p L / h, a joint
+    // p_t L. Bound: k_i = ((4 + 3 ratio) p / h_min + p_t) L_i, with L_i
+    // the free edges at node i (half the other edges of its triangles).
+    const auto        &tris = search_.triangles();
+    const unsigned int nn   = search_.n_nodes_total();
+    if (tris.empty() || n_owners == 0)
+      return 0;
+    double h_min = std::numeric_limits<double>::max();
+    for (const auto &t : tris)
+      {
+        double X[3][2];
+        for (unsigned int e = 0; e < 3; ++e)
+          {
+            X[e][0] = search_.px(s, t.point[e]);
+            X[e][1] = search_.py(s, t.point[e]);
+          }
+        double longest = 0;
+        for (unsigned int e = 0; e < 3; ++e)
+          longest = std::max(longest,
+                             std::hypot(X[(e + 1) % 3][0] - X[e][0],
+                                        X[(e + 1) % 3][1] - X[e][1]));
+        h_min = std::min(h_min, cross(X[0], X[1], X[2]) / longest);
+      }
+    std::vector<double> stiff(n_owners, 0.), joint_pt(n_owners, 0.);
+    for (unsigned int a = 0; a < n_owners; ++a)
+      for (unsigned int b = 0; b < n_owners; ++b)
+        {
+          const Law &l = laws[a * n_owners + b];
+          stiff[a] =
+            std::max(stiff[a], l.penalty * (4 + 3 * l.tangential_ratio));
+        }
+    for (const auto &J : joints)
+      for (const unsigned int o : {J.owner_a, J.owner_b})
+        joint_pt[o] = std::max(joint_pt[o], J.law.tangential_penalty);
+    std::vector<double> k(nn, 0.);
+    for (const auto &t : tris)
+      {
+        if (t.rigid)
+          continue;
+        for (unsigned int e = 0; e < 3; ++e)
+          {
+            const unsigned int a = t.point[e], b = t.point[(e + 1) % 3];
+            const double       L = std::hypot(s.x[b] - s.x[a], s.y[b] - s.y[a]);
+            const double       w = (t.free_edges & (1u << e)) ? 1. : 0.5;
+            const double       ke =
+              w * L * (stiff[t.owner] / h_min + joint_pt[t.owner]);
+            k[a] += ke;
+            k[b] += ke;
+          }
+      }
+    double lambda = 0;
+    for (unsigned int i = 0; i < nn; ++i)
+      if (k[i] > 0)
+        lambda = std::max(lambda, k[i] * s.inv_mass[i]);
+    return lambda;
+  }
+
+  void
+  PotentialContactForce::probes(
+    const NodalState &,
+    std::vector<std::pair<std::string, double>> &out) const
+  {
+    for (unsigned int j = 0; j < joints.size(); ++j)
+      {
+        double       sum = 0, max = 0, T = 0, N = 0, L = 0;
+        unsigned int n = 0;
+        for (const auto &jp : joint_points_)
+          if (jp.joint == j)
+            {
+              const double u = joint_displacement(jp);
+              sum += u;
+              max = std::max(max, u);
+              ++n;
+              if (jp.in_contact)
+                {
+                  T += std::abs(jp.shear);
+                  N += jp.normal;
+                  L += jp.length;
+                }
+            }
+        const std::string &nm = joints[j].name;
+        out.emplace_back(nm + " mean slip", n ? sum / n : 0.);
+        out.emplace_back(nm + " max slip", max);
+        out.emplace_back(nm + " shear stress", L > 0 ? T / L : 0.);
+        out.emplace_back(nm + " normal stress", L > 0 ? N / L : 0.);
+      }
+  }
+} // namespace fdem
