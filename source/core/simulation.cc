@@ -292,6 +292,7 @@ namespace fdem
           law.tan_friction     = std::tan(lp.friction_angle * M_PI / 180);
           law.exponent         = lp.unloading_exponent;
           law.tangential_ratio = lp.tangential_ratio;
+          law.damping_ratio    = lp.damping_ratio;
           contact.set_law(a, b, law);
         }
     for (const auto &p : cp.pairs)

@@ -315,6 +315,15 @@ namespace fdem
     for (unsigned int k = 0; k < joint_points_.size(); ++k)
       old[{joint_points_[k].owner, joint_points_[k].cell}] = k;
     std::vector<JointPoint> kept;
+    // A joint line drawn on the side of the second owner only (its points
+    // are not the first owner's): the joint points are then all free edges
+    // of the first owner that touch the second.
+    std::vector<bool> use_edges(joints.size(), false);
+    for (unsigned int j = 0; j < joints.size(); ++j)
+      for (const auto &[a, b] : joints[j].edges)
+        if (a < s.n_nodes() && b < s.n_nodes() &&
+            s.body[a] == joints[j].owner_a && s.body[b] == joints[j].owner_a)
+          use_edges[j] = true;
     for (std::size_t i = 0; i < nt; ++i)
       {
         const auto &t = tris[i];
@@ -348,7 +357,7 @@ namespace fdem
                 if (!(t.free_edges & (1u << e)))
                   continue;
                 const unsigned int a = t.point[e], b = t.point[(e + 1) % 3];
-                if (J.edges.empty() || J.edges.count({a, b}) ||
+                if (!use_edges[j] || J.edges.count({a, b}) ||
                     J.edges.count({b, a}))
                   length += L[e];
               }
@@ -420,6 +429,7 @@ namespace fdem
       rebuild_keys();
     last_dt = dt;
     removed.clear();
+    levers.clear();
     active_pairs = 0;
     sum_normal   = 0;
 
@@ -511,9 +521,6 @@ namespace fdem
         if (pf.empty())
           {
             // Contact lost: the energy of the stick spring is released.
-            if (old.T != 0)
-              (tri_joint_point[ci] >= 0 ? pd.joint : pd.friction) =
-                0.5 * old.T * old.T / old.k;
             pd.joint_point = tri_joint_point[ci];
             continue;
           }
@@ -534,6 +541,22 @@ namespace fdem
         const double normal = scale * Nn;
         pd.normal           = normal;
         sum_normal += normal;
+
+        // Viscous normal damping (Cundall & Strack 1979), a fraction of the
+        // critical damping of the contact stiffness 6 p L / h on the mass of
+        // the contact triangle; it may at most cancel the normal force.
+        double damping = 0;
+        if (law.damping_ratio > 0)
+          {
+            double m = 0;
+            for (const unsigned int p : tc.point)
+              if (p < nn)
+                m += s.mass[p];
+            const double kn = 6 * law.penalty * tri_length[ci] / tri_height[ci];
+            const double vn = (vr[0] * nx + vr[1] * ny) / wsum;
+            damping         = std::max(-normal,
+                               -2 * law.damping_ratio * std::sqrt(kn * m) * vn);
+          }
 
         // Tangential stick spring, capped by Coulomb or by the joint law.
         double kt, Tmax;
@@ -560,13 +583,19 @@ namespace fdem
         double       T  = Tt;
         if (std::abs(Tt) > Tmax)
           {
-            T                                  = std::copysign(Tmax, Tt);
-            const double diss                  = 0.5 * (Tt * Tt - T * T) / kt;
-            (jp >= 0 ? pd.joint : pd.friction) = diss;
-            pd.slip                            = std::abs(Tt - T) / kt;
+            // Return mapping: the plastic slip is the excess of the trial
+            // force over the stiffness.
+            T       = std::copysign(Tmax, Tt);
+            pd.slip = std::abs(Tt - T) / kt;
           }
-        pd.h.T = T;
-        pd.h.k = kt;
+        pd.h.T     = T;
+        pd.h.k     = kt;
+        pd.damping = damping;
+        pd.t[0]    = tx;
+        pd.t[1]    = ty;
+        pd.n[0]    = nx;
+        pd.n[1]    = ny;
+        pd.begin   = levers.size();
 
         for (const auto &r : pf)
           {
@@ -580,13 +609,21 @@ namespace fdem
                   removed.push_back(
                     {p, {{(1 - scale) * r.f[i][0], (1 - scale) * r.f[i][1]}}});
               }
-            const double gx = om * T * tx, gy = om * T * ty;
+            // Tangential and damping forces at the pair's point, on c
+            // through its barycentric coordinates, on t against them.
+            const double gx = om * (T * tx + damping * nx);
+            const double gy = om * (T * ty + damping * ny);
             for (unsigned int i = 0; i < 3; ++i)
               {
                 add(tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
                 add(tt.point[i], -r.bt[i] * gx, -r.bt[i] * gy);
+                if (tc.point[i] < nn)
+                  levers.push_back({tc.point[i], om * r.bc[i]});
+                if (tt.point[i] < nn)
+                  levers.push_back({tt.point[i], -om * r.bt[i]});
               }
           }
+        pd.end = levers.size();
       }
   }
 
@@ -595,12 +632,33 @@ namespace fdem
   {
     for (auto &jp : joint_points_)
       jp.in_contact = false;
+    // The work of the tangential and damping forces over the step, with the
+    // new half-step velocities, less the change of the springs' energy, is
+    // what friction (or the joint) and damping dissipated.
     for (unsigned int k = 0; k < keys.size(); ++k)
       {
         const Pending &pd = pending[k];
-        history[k]        = pd.h;
-        dissipated_friction += pd.friction;
-        dissipated_joint += pd.joint;
+        const double   E0 = history[k].k > 0 ?
+                              0.5 * history[k].T * history[k].T / history[k].k :
+                              0.;
+        double         E1 = 0, work_t = 0, work_n = 0;
+        if (pd.active)
+          {
+            E1        = 0.5 * pd.h.T * pd.h.T / pd.h.k;
+            double vt = 0, vn = 0;
+            for (unsigned int q = pd.begin; q < pd.end; ++q)
+              {
+                const auto &[p, c] = levers[q];
+                vt += c * (pd.t[0] * s.vx[p] + pd.t[1] * s.vy[p]);
+                vn += c * (pd.n[0] * s.vx[p] + pd.n[1] * s.vy[p]);
+              }
+            work_t = pd.h.T * vt * last_dt;
+            work_n = pd.damping * vn * last_dt;
+          }
+        const double d = -work_t - (E1 - E0);
+        (pd.joint_point >= 0 ? dissipated_joint : dissipated_friction) += d;
+        dissipated_damping -= work_n;
+        history[k] = pd.h;
         if (pd.joint_point >= 0 && pd.active)
           {
             auto &jp = joint_points_[pd.joint_point];
@@ -608,6 +666,7 @@ namespace fdem
             jp.shear      = pd.h.T;
             jp.normal     = pd.normal;
             jp.in_contact = true;
+            jp.touched    = true;
           }
       }
     for (const auto &[p, g] : removed)
@@ -647,6 +706,8 @@ namespace fdem
     terms.push_back({"friction", dissipated_friction, EnergyTerm::dissipated});
     terms.push_back({"impact", dissipated_impact, EnergyTerm::dissipated});
     terms.push_back({"joint", dissipated_joint, EnergyTerm::dissipated});
+    terms.push_back(
+      {"contact damping", dissipated_damping, EnergyTerm::dissipated});
   }
 
   double
@@ -722,7 +783,7 @@ namespace fdem
         double       sum = 0, max = 0, T = 0, N = 0, L = 0;
         unsigned int n = 0;
         for (const auto &jp : joint_points_)
-          if (jp.joint == j)
+          if (jp.joint == j && jp.touched)
             {
               const double u = joint_displacement(jp);
               sum += u;

@@ -69,6 +69,15 @@ namespace fdem
                       "Stiffness of the elastic tangential (stick) spring as "
                       "a multiple of the normal stiffness the contact "
                       "triangle gives, 3 p L / h [-].");
+    prm.declare_entry("Normal damping ratio",
+                      "0",
+                      Double(0, 1),
+                      "Viscous damping of the normal relative velocity as a "
+                      "fraction of the critical damping of the contact "
+                      "stiffness on the contact triangle's mass [-] "
+                      "(Cundall & Strack 1979). It damps the flutter that "
+                      "Coulomb friction can excite in stiff penalty "
+                      "contacts; it adds to the impact law's dissipation.");
   }
 
   void
@@ -78,6 +87,7 @@ namespace fdem
     friction_angle     = prm.get_double("Friction angle");
     unloading_exponent = prm.get_double("Unloading exponent");
     tangential_ratio   = prm.get_double("Tangential penalty ratio");
+    damping_ratio      = prm.get_double("Normal damping ratio");
   }
 
   void

@@ -3,6 +3,8 @@
 #ifndef fdem_tests_discrete_contact_scenes_h
 #define fdem_tests_discrete_contact_scenes_h
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace fdem_test
@@ -32,8 +34,9 @@ namespace fdem_test
       const double c = std::cos(angle), s = std::sin(angle);
       const double X = xr + c * (x - xr) - s * (y - yr);
       const double Y = yr + s * (x - xr) + c * (y - yr);
-      g += "Point(" + id(i) + ") = {" + std::to_string(X) + ", " +
-           std::to_string(Y) + ", 0};\n";
+      char         buf[128];
+      std::snprintf(buf, sizeof(buf), "%.15g, %.15g", X, Y);
+      g += "Point(" + id(i) + ") = {" + buf + ", 0};\n";
     };
     point(1, x0, y0);
     point(2, x0 + W, y0);
@@ -64,13 +67,14 @@ namespace fdem_test
   body_prm(const std::string &name,
            const double       E,
            const double       rho,
-           const std::string &velocity = "0, 0")
+           const std::string &velocity = "0, 0",
+           const std::string &extra    = "")
   {
     return "subsection Body " + name +
            "\n set Young modulus = " + std::to_string(E) +
            "\n set Density = " + std::to_string(rho) +
            "\n set Poisson ratio = 0.25\n set Initial velocity = " + velocity +
-           "\nend\n";
+           "\n" + extra + "end\n";
   }
 } // namespace fdem_test
 

@@ -39,6 +39,7 @@ namespace fdem
       double tan_friction     = 0.577;
       double exponent         = 1; // B
       double tangential_ratio = 1;
+      double damping_ratio    = 0;
     };
 
     ContactSearch &
@@ -59,8 +60,10 @@ namespace fdem
     set_law(unsigned int a, unsigned int b, const Law &law);
 
     // A joint between two owners. The joint points are the contact
-    // triangles with a free edge whose two nodes are in `edges` (any free
-    // edge if empty), on the side of the owner of lower group.
+    // triangles of the owner of lower index with a free edge whose two
+    // nodes are in `edges`; if no edge of that owner is in `edges` (empty,
+    // or a line drawn on the other owner only), every free edge of it that
+    // touches the other owner.
     unsigned int
     add_joint(const std::string                                     &name,
               const JointShearLaw                                   &law,
@@ -120,6 +123,7 @@ namespace fdem
       double       slip  = 0;
       double       shear = 0, normal = 0;
       bool         in_contact = false;
+      bool         touched    = false; // has been in contact
     };
     const std::vector<JointPoint> &
     joint_points() const
@@ -150,11 +154,14 @@ namespace fdem
     };
     struct Pending
     {
-      History h;
-      double  friction = 0, joint = 0, slip = 0;
-      double  normal      = 0;
-      int     joint_point = -1;
-      bool    active      = false;
+      History      h;
+      double       slip    = 0;
+      double       damping = 0; // normal damping force [N/m]
+      double       t[2] = {0, 0}, n[2] = {0, 0};
+      unsigned int begin = 0, end = 0; // into levers
+      double       normal      = 0;
+      int          joint_point = -1;
+      bool         active      = false;
     };
 
     void
@@ -183,9 +190,13 @@ namespace fdem
     // Impact law: nodal forces removed by the unloading factor this step,
     // whose work over the step is the impact dissipation.
     std::vector<std::pair<unsigned int, std::array<double, 2>>> removed;
-    double                                                      last_dt = 0;
+    // Per contact, the nodes its tangential and damping forces act on and
+    // their weights, for the work of those forces over the step.
+    std::vector<std::pair<unsigned int, double>> levers;
+    double                                       last_dt = 0;
 
-    double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0;
+    double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0,
+           dissipated_damping = 0;
     unsigned int active_pairs = 0;
     double       sum_normal   = 0;
   };

@@ -22,6 +22,7 @@ namespace fdem
     double friction_angle; // [deg]
     double unloading_exponent;
     double tangential_ratio;
+    double damping_ratio;
     static void
     declare(dealii::ParameterHandler &prm);
     void
