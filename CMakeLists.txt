@@ -50,3 +50,9 @@ add_custom_target(bench
 
 enable_testing()
 add_subdirectory(tests)
+
+# Contact benchmark (rubble scene at two sizes); see doc/contact.md.
+add_executable(contact_bench EXCLUDE_FROM_ALL
+  ${CMAKE_SOURCE_DIR}/bench/contact_bench.cc)
+target_link_libraries(contact_bench fdem)
+deal_ii_setup_target(contact_bench)

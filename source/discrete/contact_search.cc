@@ -167,8 +167,9 @@ namespace fdem
     double xmax = -xmin, ymax = -xmin, D = 0;
     for (std::size_t i = 0; i < nt; ++i)
       {
-        double      b[4] = {xmin, xmax, ymin, ymax};
-        const auto &t    = triangles_[i];
+        const double big  = std::numeric_limits<double>::max();
+        double       b[4] = {big, -big, big, -big};
+        const auto  &t    = triangles_[i];
         for (const unsigned int p : t.point)
           {
             const double x = px(s, p), y = py(s, p);

@@ -1,6 +1,7 @@
 #include <fdem/discrete/potential_contact_force.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -424,9 +425,12 @@ namespace fdem
   void
   PotentialContactForce::add_forces(NodalState &s, const double dt)
   {
+    const auto t0 = std::chrono::steady_clock::now();
     prepare_triangles(s);
     if (search_.update(s) || keys_for != search_.n_rebuilds())
       rebuild_keys();
+    const auto t1 = std::chrono::steady_clock::now();
+    seconds_search += std::chrono::duration<double>(t1 - t0).count();
     last_dt = dt;
     removed.clear();
     levers.clear();
@@ -625,6 +629,9 @@ namespace fdem
           }
         pd.end = levers.size();
       }
+    seconds_total +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+        .count();
   }
 
   void

@@ -99,11 +99,22 @@ namespace fdem
     {
       return active_pairs;
     }
-    // Total normal and tangential force magnitudes of the last step.
+    // Total normal force magnitude of the last step.
     double
     total_normal_force() const
     {
       return sum_normal;
+    }
+    // Wall time spent in add_forces, and in it in the broad phase [s].
+    double
+    seconds() const
+    {
+      return seconds_total;
+    }
+    double
+    search_seconds() const
+    {
+      return seconds_search;
     }
 
     struct JointState
@@ -196,9 +207,11 @@ namespace fdem
     double                                       last_dt = 0;
 
     double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0,
-           dissipated_damping = 0;
-    unsigned int active_pairs = 0;
-    double       sum_normal   = 0;
+           dissipated_damping   = 0;
+    unsigned int active_pairs   = 0;
+    double       seconds_total  = 0;
+    double       seconds_search = 0;
+    double       sum_normal     = 0;
   };
 } // namespace fdem
 

@@ -1,0 +1,132 @@
+// Contact benchmark: a rubble scene of square elastic blocks (4 x 4 cells,
+// 32 triangles each) piled in staggered rows in a rigid box under gravity,
+// at two sizes. After the blocks have fallen onto each other, times a
+// window of steps and reports the cost of the contact contributor (broad
+// phase with its Verlet buffer, narrow phase, forces) per surface triangle
+// and step and per active contact pair and step, beside the whole step.
+// Single thread. Not part of the test suite:
+//   cmake --build build --target contact_bench && build/contact_bench [rows]
+#include <fdem/core/simulation.h>
+#include <fdem/discrete/potential_contact_force.h>
+
+#include "../tests/discrete/contact_scenes.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  struct Figures
+  {
+    unsigned int blocks, triangles, contact_triangles;
+    double       pairs, candidates, rebuilds_per_step;
+    double       ns_step_triangle, ns_contact_triangle, ns_contact_pair;
+    double       ns_search_triangle;
+  };
+
+  Figures
+  run(const unsigned int n, const unsigned long steps)
+  {
+    const double b = 0.5, gap = 0.02;
+    std::string  geo, names, bodies;
+    unsigned int k = 0;
+    for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int i = 0; i < n; ++i, ++k)
+        {
+          const std::string name = "b" + std::to_string(k);
+          const double      x0   = 0.05 + i * (b + gap) + (j % 2) * 0.5 * b;
+          const double      y0   = 0.01 + j * (b + gap);
+          geo += fdem_test::block_geo(name, k + 1, x0, y0, b, b, 4, 4);
+          names += (k ? ", " : "") + name;
+          bodies += fdem_test::body_prm(name, 1e9, 2700);
+        }
+    std::ofstream("rubble.geo") << geo;
+    const double W = 0.1 + n * (b + gap) + 0.5 * b;
+    const double H = 2 * n * (b + gap);
+    char         walls[256];
+    std::snprintf(
+      walls, sizeof(walls), "0, %g; 0, 0; %g, 0; %g, %g", H, W, W, H);
+    const std::string prm =
+      "subsection Scene\n set Mesh file = rubble.geo\n set Gravity = 0, -9.81\n"
+      "end\n"
+      "subsection Bodies\n set Names = " +
+      names + "\nend\n" + bodies +
+      "subsection Initial state\n set Static solve = false\nend\n"
+      "subsection Rigid walls\n set Names = box\nend\n"
+      "subsection Rigid wall box\n set Points = " +
+      walls +
+      "\nend\n"
+      "subsection Contact\n set Friction angle = 30\nend\n";
+    fdem::Simulation sim(fdem::Parameters::from_string(prm, "."));
+    sim.initialize();
+    // Let the rows fall onto each other and pile up (the bottom row lands
+    // after 0.064 s, the rows above one after the other).
+    sim.advance(std::lround(0.3 / sim.time_step()));
+    std::fprintf(stderr,
+                 "settled: t = %g s, dt = %g s, kinetic %g J, min det F %g\n",
+                 sim.state().time,
+                 sim.time_step(),
+                 sim.kinetic_energy(),
+                 sim.min_jacobian());
+    const auto  &c   = sim.contact();
+    const double tc0 = c.seconds(), ts0 = c.search_seconds();
+    const auto   r0    = c.search().n_rebuilds();
+    double       pairs = 0;
+    const auto   t0    = std::chrono::steady_clock::now();
+    for (unsigned long s = 0; s < steps; s += 10)
+      {
+        sim.advance(10);
+        pairs += c.n_active_pairs();
+      }
+    const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+        .count();
+    pairs /= steps / 10;
+    Figures f;
+    f.blocks            = n * n;
+    f.triangles         = sim.n_cells();
+    f.contact_triangles = c.search().triangles().size();
+    f.pairs             = pairs;
+    f.candidates        = c.search().candidates().size();
+    f.rebuilds_per_step = double(c.search().n_rebuilds() - r0) / steps;
+    f.ns_step_triangle  = 1e9 * wall / steps / f.triangles;
+    f.ns_contact_triangle =
+      1e9 * (c.seconds() - tc0) / steps / f.contact_triangles;
+    f.ns_contact_pair = 1e9 * (c.seconds() - tc0) / steps / pairs;
+    f.ns_search_triangle =
+      1e9 * (c.search_seconds() - ts0) / steps / f.contact_triangles;
+    return f;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  fdem::Session             session(argc, argv, 1);
+  std::vector<unsigned int> sizes = {12, 25};
+  if (argc > 1)
+    sizes = {static_cast<unsigned int>(std::atoi(argv[1]))};
+  std::printf("blocks triangles contact_tris active_pairs candidates "
+              "rebuilds/step ns/(tri*step) contact_ns/(contact_tri*step) "
+              "contact_ns/(pair*step) search_ns/(contact_tri*step)\n");
+  for (const unsigned int n : sizes)
+    {
+      const Figures f = run(n, 2000);
+      std::printf("%6u %9u %12u %12.0f %10.0f %13.4f %13.1f %29.1f %22.1f "
+                  "%28.1f\n",
+                  f.blocks,
+                  f.triangles,
+                  f.contact_triangles,
+                  f.pairs,
+                  f.candidates,
+                  f.rebuilds_per_step,
+                  f.ns_step_triangle,
+                  f.ns_contact_triangle,
+                  f.ns_contact_pair,
+                  f.ns_search_triangle);
+      std::fflush(stdout);
+    }
+}
