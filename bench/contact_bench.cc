@@ -25,6 +25,7 @@ namespace
     double       pairs, candidates, rebuilds_per_step;
     double       ns_step_triangle, ns_contact_triangle, ns_contact_pair;
     double       ns_search_triangle;
+    double       ns_rebuild_triangle;
   };
 
   Figures
@@ -98,6 +99,19 @@ namespace
     f.ns_contact_pair = 1e9 * (c.seconds() - tc0) / steps / pairs;
     f.ns_search_triangle =
       1e9 * (c.search_seconds() - ts0) / steps / f.contact_triangles;
+    // The broad phase alone: forced rebuilds of a copy of the search.
+    fdem::ContactSearch search = c.search();
+    const auto          t1     = std::chrono::steady_clock::now();
+    for (unsigned int r = 0; r < 20; ++r)
+      {
+        search.set_buffer(search.get_buffer());
+        search.update(sim.state());
+      }
+    f.ns_rebuild_triangle =
+      1e9 *
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1)
+        .count() /
+      20 / f.contact_triangles;
     return f;
   }
 } // namespace
@@ -111,12 +125,13 @@ main(int argc, char **argv)
     sizes = {static_cast<unsigned int>(std::atoi(argv[1]))};
   std::printf("blocks triangles contact_tris active_pairs candidates "
               "rebuilds/step ns/(tri*step) contact_ns/(contact_tri*step) "
-              "contact_ns/(pair*step) search_ns/(contact_tri*step)\n");
+              "contact_ns/(pair*step) search_ns/(contact_tri*step) "
+              "rebuild_ns/contact_tri\n");
   for (const unsigned int n : sizes)
     {
       const Figures f = run(n, 2000);
       std::printf("%6u %9u %12u %12.0f %10.0f %13.4f %13.1f %29.1f %22.1f "
-                  "%28.1f\n",
+                  "%28.1f %22.1f\n",
                   f.blocks,
                   f.triangles,
                   f.contact_triangles,
@@ -126,7 +141,8 @@ main(int argc, char **argv)
                   f.ns_step_triangle,
                   f.ns_contact_triangle,
                   f.ns_contact_pair,
-                  f.ns_search_triangle);
+                  f.ns_search_triangle,
+                  f.ns_rebuild_triangle);
       std::fflush(stdout);
     }
 }
