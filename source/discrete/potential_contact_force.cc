@@ -730,6 +730,12 @@ namespace fdem
     const unsigned int nn   = search_.n_nodes_total();
     if (tris.empty() || n_owners == 0)
       return 0;
+    // One group only (a single body, no walls): nothing can ever touch.
+    bool several = false;
+    for (const auto &t : tris)
+      several = several || t.group != tris.front().group;
+    if (!several)
+      return 0;
     double h_min = std::numeric_limits<double>::max();
     for (const auto &t : tris)
       {
