@@ -1,5 +1,7 @@
+#include <deal.II/base/data_out_base.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
+#include <deal.II/base/utilities.h>
 
 #include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/core/central_difference.h>
@@ -560,8 +562,26 @@ namespace fdem
         }
       probe_log << "\n" << std::flush;
     };
+    // Joint points (slip, stresses) beside the snapshots, with their own
+    // PVD collection.
+    std::vector<std::pair<double, std::string>> joint_records;
+    auto                                        write_joints = [&]() {
+      if (m.contact.joint_points().empty())
+        return;
+      const std::string name =
+        "joints_" + dealii::Utilities::int_to_string(joint_records.size(), 4) +
+        ".vtu";
+      write_file_atomically(dir + "/" + name, m.contact.joint_points_vtu(s));
+      joint_records.emplace_back(s.time, name);
+      std::ostringstream pvd;
+      dealii::DataOutBase::write_pvd_record(pvd, joint_records);
+      write_file_atomically(dir + "/joints.pvd", pvd.str());
+    };
     if (op.write_vtu)
-      snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+      {
+        snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+        write_joints();
+      }
     write_energy();
     write_probes();
 
@@ -588,6 +608,7 @@ namespace fdem
         if (op.write_vtu && (s.time >= next_vtu - eps || s.time >= t_end - eps))
           {
             snapshots.write(s, bodies, m.continuum, m.x_start, m.y_start);
+            write_joints();
             while (next_vtu <= s.time + eps)
               next_vtu += op.vtu_interval > 0 ? op.vtu_interval : t_end;
           }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 
 namespace fdem
 {
@@ -352,7 +353,8 @@ namespace fdem
             const auto &J = joints[j];
             if (t.rigid || t.owner != J.owner_a || !t.free_edges)
               continue;
-            double length = 0;
+            double       length = 0;
+            unsigned int ea = 0, eb = 0;
             for (unsigned int e = 0; e < 3; ++e)
               {
                 if (!(t.free_edges & (1u << e)))
@@ -360,7 +362,14 @@ namespace fdem
                 const unsigned int a = t.point[e], b = t.point[(e + 1) % 3];
                 if (!use_edges[j] || J.edges.count({a, b}) ||
                     J.edges.count({b, a}))
-                  length += L[e];
+                  {
+                    if (length == 0)
+                      {
+                        ea = a;
+                        eb = b;
+                      }
+                    length += L[e];
+                  }
               }
             if (length == 0)
               continue;
@@ -371,6 +380,8 @@ namespace fdem
             jp.joint           = j;
             jp.owner           = t.owner;
             jp.cell            = t.cell;
+            jp.a               = ea;
+            jp.b               = eb;
             jp.length          = length;
             tri_joint_point[i] = kept.size();
             kept.push_back(jp);
@@ -784,6 +795,56 @@ namespace fdem
       if (k[i] > 0)
         lambda = std::max(lambda, k[i] * s.inv_mass[i]);
     return lambda;
+  }
+
+  std::string
+  PotentialContactForce::joint_points_vtu(const NodalState &s) const
+  {
+    const unsigned int n = joint_points_.size();
+    std::ostringstream out;
+    out.precision(9);
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+           "version=\"0.1\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
+        << n << "\" NumberOfCells=\"" << n << "\">\n<Points>\n"
+        << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+           "format=\"ascii\">\n";
+    for (const auto &jp : joint_points_)
+      out << 0.5 * (s.x[jp.a] + s.x[jp.b]) << " "
+          << 0.5 * (s.y[jp.a] + s.y[jp.b]) << " 0\n";
+    out << "</DataArray>\n</Points>\n<Cells>\n"
+        << "<DataArray type=\"Int32\" Name=\"connectivity\" "
+           "format=\"ascii\">\n";
+    for (unsigned int i = 0; i < n; ++i)
+      out << i << "\n";
+    out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" "
+           "format=\"ascii\">\n";
+    for (unsigned int i = 0; i < n; ++i)
+      out << i + 1 << "\n";
+    out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
+           "format=\"ascii\">\n";
+    for (unsigned int i = 0; i < n; ++i)
+      out << "1\n";
+    out << "</DataArray>\n</Cells>\n<PointData>\n";
+    auto field = [&](const std::string &name, auto value) {
+      out << "<DataArray type=\"Float64\" Name=\"" << name
+          << "\" format=\"ascii\">\n";
+      for (const auto &jp : joint_points_)
+        out << value(jp) << "\n";
+      out << "</DataArray>\n";
+    };
+    field("joint", [](const JointPoint &jp) { return double(jp.joint); });
+    field("shear_displacement",
+          [this](const JointPoint &jp) { return joint_displacement(jp); });
+    field("shear_stress", [](const JointPoint &jp) {
+      return jp.in_contact ? std::abs(jp.shear) / jp.length : 0.;
+    });
+    field("normal_stress", [](const JointPoint &jp) {
+      return jp.in_contact ? jp.normal / jp.length : 0.;
+    });
+    field("in_contact",
+          [](const JointPoint &jp) { return jp.in_contact ? 1. : 0.; });
+    out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+    return out.str();
   }
 
   void

@@ -2,7 +2,8 @@
 // dynamic relaxation, stay at rest for 10 s: every node stays within
 // 1e-5 m of its settled position (drift and jitter) and no node moves faster
 // than 1e-3 m/s. For scale, the static overlap of the bottom contact is
-// about 2e-7 m and a free fall over one time step reaches g dt = 3e-4 m/s.
+// about 1e-6 m (31 kPa on the stiffness 3 p (1/h_block + 1/h_wall) of the
+// potential), and a block dropped from that overlap would reach 5e-3 m/s.
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
 

@@ -130,6 +130,7 @@ namespace fdem
     {
       unsigned int joint;
       unsigned int owner, cell;
+      unsigned int a, b; // end points of its (first) joint edge
       double       length;
       double       slip  = 0;
       double       shear = 0, normal = 0;
@@ -144,6 +145,12 @@ namespace fdem
     // Shear displacement u = slip + |T| / k_t of a joint point [m].
     double
     joint_displacement(const JointPoint &jp) const;
+
+    // The joint points as a VTK unstructured grid (ASCII VTU): one vertex
+    // at the middle of each joint edge, with its joint, shear displacement
+    // [m], shear and normal stress [Pa] and whether it is in contact.
+    std::string
+    joint_points_vtu(const NodalState &s) const;
 
   private:
     struct Key
