@@ -364,6 +364,7 @@ namespace fdem
         law.peak_displacement  = jp.peak_displacement;
         law.tangential_penalty = jp.tangential_penalty;
         law.cohesion           = jp.cohesion;
+        law.tensile_strength   = jp.tensile_strength;
         contact.add_joint(jp.name, law, owners[0], owners[1], edges);
       }
   }

@@ -438,6 +438,9 @@ namespace fdem
   {
     const auto t0 = std::chrono::steady_clock::now();
     prepare_triangles(s);
+    if (!bonds_built)
+      build_bonds(s);
+    add_bond_forces(s);
     if (search_.update(s) || keys_for != search_.n_rebuilds())
       rebuild_keys();
     const auto t1 = std::chrono::steady_clock::now();
@@ -689,6 +692,95 @@ namespace fdem
       }
     for (const auto &[p, g] : removed)
       dissipated_impact += (g[0] * s.vx[p] + g[1] * s.vy[p]) * last_dt;
+    // A bond whose tensile stress reached the strength breaks; its elastic
+    // energy is released.
+    for (auto &bd : bonds)
+      if (bd.intact)
+        {
+          const auto  &law = joints[bd.joint].law;
+          const double o   = (s.x[bd.b] - s.x[bd.a]) * bd.n[0] +
+                           (s.y[bd.b] - s.y[bd.a]) * bd.n[1];
+          if (law.tangential_penalty * o >= law.tensile_strength)
+            {
+              bd.intact = false;
+              dissipated_joint +=
+                0.5 * law.tangential_penalty * bd.length * o * o;
+            }
+        }
+  }
+
+  void
+  PotentialContactForce::build_bonds(const NodalState &s)
+  {
+    bonds_built = true;
+    // Nodes of each joint's second side by reference position.
+    std::map<std::pair<double, double>, unsigned int> node_at;
+    for (const auto &t : search_.triangles())
+      for (const unsigned int p : t.point)
+        if (p < s.n_nodes())
+          for (const auto &J : joints)
+            if (J.law.tensile_strength > 0 && s.body[p] == J.owner_b)
+              node_at[{s.X[p], s.Y[p]}] = p;
+    std::map<std::pair<unsigned int, unsigned int>, unsigned int> index;
+    for (const auto &t : search_.triangles())
+      for (unsigned int e = 0; e < 3; ++e)
+        {
+          if (t.rigid || !(t.free_edges & (1u << e)))
+            continue;
+          const unsigned int a = t.point[e], b = t.point[(e + 1) % 3];
+          for (unsigned int j = 0; j < joints.size(); ++j)
+            {
+              const auto &J = joints[j];
+              if (J.law.tensile_strength <= 0 || t.owner != J.owner_a ||
+                  !(J.edges.count({a, b}) || J.edges.count({b, a})))
+                continue;
+              const double dx = s.X[b] - s.X[a], dy = s.Y[b] - s.Y[a];
+              const double L = std::hypot(dx, dy);
+              for (const unsigned int p : {a, b})
+                {
+                  const auto it = node_at.find({s.X[p], s.Y[p]});
+                  if (it == node_at.end())
+                    continue;
+                  const auto key = std::make_pair(p, it->second);
+                  auto       pos = index.find(key);
+                  if (pos == index.end())
+                    {
+                      pos = index.emplace(key, bonds.size()).first;
+                      bonds.push_back({j, p, it->second, 0, {0, 0}, true});
+                    }
+                  auto &bd = bonds[pos->second];
+                  bd.length += 0.5 * L;
+                  bd.n[0] += 0.5 * dy;
+                  bd.n[1] -= 0.5 * dx;
+                }
+            }
+        }
+    for (auto &bd : bonds)
+      {
+        const double l = std::hypot(bd.n[0], bd.n[1]);
+        bd.n[0] /= l;
+        bd.n[1] /= l;
+      }
+  }
+
+  void
+  PotentialContactForce::add_bond_forces(NodalState &s)
+  {
+    for (const auto &bd : bonds)
+      {
+        if (!bd.intact)
+          continue;
+        const double o =
+          (s.x[bd.b] - s.x[bd.a]) * bd.n[0] + (s.y[bd.b] - s.y[bd.a]) * bd.n[1];
+        if (o <= 0)
+          continue;
+        const double F =
+          joints[bd.joint].law.tangential_penalty * bd.length * o;
+        s.fx[bd.a] += F * bd.n[0];
+        s.fy[bd.a] += F * bd.n[1];
+        s.fx[bd.b] -= F * bd.n[0];
+        s.fy[bd.b] -= F * bd.n[1];
+      }
   }
 
   void
@@ -719,6 +811,15 @@ namespace fdem
     for (const auto &h : history)
       if (h.k > 0)
         Et += 0.5 * h.T * h.T / h.k;
+    for (const auto &bd : bonds)
+      if (bd.intact)
+        {
+          const double o = (s.x[bd.b] - s.x[bd.a]) * bd.n[0] +
+                           (s.y[bd.b] - s.y[bd.a]) * bd.n[1];
+          if (o > 0)
+            En +=
+              0.5 * joints[bd.joint].law.tangential_penalty * bd.length * o * o;
+        }
     terms.push_back({"contact normal", En, EnergyTerm::stored});
     terms.push_back({"contact tangential", Et, EnergyTerm::stored});
     terms.push_back({"friction", dissipated_friction, EnergyTerm::dissipated});

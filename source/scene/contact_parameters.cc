@@ -176,6 +176,14 @@ namespace fdem
                       Double(0),
                       "c [Pa] added to the peak strength; lost on the "
                       "decaying branch.");
+    prm.declare_entry("Tensile strength",
+                      "0",
+                      Double(0),
+                      "f_t [Pa]: a joint given by a 'Line' whose two sides "
+                      "share their vertices is bonded at every vertex "
+                      "against opening, with the stiffness p_t, until the "
+                      "tensile stress of a bond reaches f_t; the bond then "
+                      "breaks for good. 0: no bonds.");
   }
 
   void
@@ -189,6 +197,7 @@ namespace fdem
     peak_displacement       = prm.get_double("Peak displacement");
     tangential_penalty      = prm.get_double("Tangential penalty");
     cohesion                = prm.get_double("Cohesion");
+    tensile_strength        = prm.get_double("Tensile strength");
     const std::string where = "subsection 'Joint " + n + "': ";
     if (line.empty() && bodies.size() != 2)
       throw InputError(where + "give a 'Line' (Gmsh physical line) or two "

@@ -15,6 +15,9 @@ namespace fdem
     double peak_displacement;  // u_p [m]
     double tangential_penalty; // p_t [Pa/m]
     double cohesion;           // c [Pa]
+    // Tensile strength [Pa] of the bonds that hold the two sides of an
+    // intact joint together against opening (0: no bonds).
+    double tensile_strength = 0;
 
     // Shear strength [Pa] at normal stress sigma_n [Pa] and shear
     // displacement u [m].

@@ -142,6 +142,25 @@ namespace fdem
     {
       return joint_points_;
     }
+
+    // Bonds of joints with a tensile strength: a node of the first side
+    // and the node of the second side at the same reference point, its
+    // share L of the joint's length and the joint's normal n (from the
+    // first side to the second). An intact bond pulls the two nodes
+    // together with p_t L o when they open by o = (x_b - x_a).n > 0, and
+    // breaks for good when p_t o reaches the tensile strength.
+    struct JointBond
+    {
+      unsigned int joint, a, b;
+      double       length;
+      double       n[2];
+      bool         intact = true;
+    };
+    const std::vector<JointBond> &
+    joint_bonds() const
+    {
+      return bonds;
+    }
     // Shear displacement u = slip + |T| / k_t of a joint point [m].
     double
     joint_displacement(const JointPoint &jp) const;
@@ -192,6 +211,12 @@ namespace fdem
     std::vector<Law>        laws; // n_owners^2
     std::vector<JointState> joints;
     std::vector<JointPoint> joint_points_;
+    std::vector<JointBond>  bonds;
+    bool                    bonds_built = false;
+    void
+    build_bonds(const NodalState &s);
+    void
+    add_bond_forces(NodalState &s);
 
     // Per contact triangle (aligned with search_.triangles()).
     std::vector<double> tri_length, tri_height;

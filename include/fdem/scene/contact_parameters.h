@@ -56,6 +56,7 @@ namespace fdem
     double                   peak_displacement;       // [m]
     double                   tangential_penalty;      // [Pa/m]
     double                   cohesion;                // [Pa]
+    double                   tensile_strength;        // [Pa]
     static void
     declare(dealii::ParameterHandler &prm);
     void
