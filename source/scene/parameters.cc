@@ -685,12 +685,14 @@ namespace fdem
                         "condition: Gmsh physical lines. Each has a "
                         "subsection 'Boundary <name>'.");
       prm.leave_subsection();
+      ContactParameters::declare_lists(prm);
     }
 
     void
     declare_all(ParameterHandler               &prm,
                 const std::vector<std::string> &bodies,
-                const std::vector<std::string> &boundaries)
+                const std::vector<std::string> &boundaries,
+                const ContactParameters::Names &contact)
     {
       SceneParameters::declare(prm);
       TimeParameters::declare(prm);
@@ -711,6 +713,7 @@ namespace fdem
       ProbeParameters::declare(prm);
       InitialStateParameters::declare(prm);
       OutputParameters::declare(prm);
+      ContactParameters::declare(prm, contact);
     }
 
     // deal.II's messages carry a banner and a stack trace; keep the line
@@ -767,6 +770,7 @@ namespace fdem
         lists.enter_subsection("Boundaries");
         const auto boundary_names = get_names(lists, "Names");
         lists.leave_subsection();
+        const auto contact_names = ContactParameters::read_lists(lists);
         if (body_names.empty())
           throw InputError("entry 'Bodies/Names' is empty: expected the "
                            "comma-separated names of the bodies (Gmsh "
@@ -774,7 +778,7 @@ namespace fdem
 
         // Second pass: everything, strictly.
         ParameterHandler prm;
-        declare_all(prm, body_names, boundary_names);
+        declare_all(prm, body_names, boundary_names, contact_names);
         {
           std::istringstream in(text);
           prm.parse_input(in, name, "", false);
@@ -805,6 +809,7 @@ namespace fdem
             g.spec.end_time = p.time.end_time;
         for (auto &g : p.seismic_source.ground_motion)
           g.spec.end_time = p.time.end_time;
+        p.contact.parse(prm, contact_names);
       }
     catch (const InputError &e)
       {
@@ -835,7 +840,10 @@ namespace fdem
   Parameters::print_all(std::ostream &out, const bool with_patterns)
   {
     ParameterHandler prm;
-    declare_all(prm, {"<name>"}, {"<name>"});
+    declare_all(prm,
+                {"<name>"},
+                {"<name>"},
+                {{"<a>:<b>"}, {"<name>"}, {"<name>"}});
     prm.print_parameters(out,
                          with_patterns ? ParameterHandler::Description :
                                          ParameterHandler::PRM);

@@ -8,12 +8,14 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdem
 {
   class CohesiveInterfaces;
   class Fragments;
+  class PotentialContactForce;
 
   // What a run reports at its end.
   struct RunSummary
@@ -77,6 +79,14 @@ namespace fdem
     // tool or test has set up a state by hand).
     void
     reset_energy_balance();
+
+    // The contributors' probes (joint slip, ...), as written to
+    // probes.csv.
+    std::vector<std::pair<std::string, double>>
+    probes() const;
+    // The contact contributor (search, joint points), for tests and tools.
+    const PotentialContactForce &
+    contact() const;
 
     // Probes.
     unsigned int

@@ -2,6 +2,7 @@
 #define fdem_scene_parameters_h
 
 #include <fdem/boundary/time_history.h>
+#include <fdem/scene/contact_parameters.h>
 
 #include <array>
 #include <iosfwd>
@@ -233,6 +234,7 @@ namespace fdem
     ProbeParameters                 probes;
     InitialStateParameters          initial_state;
     OutputParameters                output;
+    ContactParameters               contact;
 
     // Reads a scene file; throws InputError naming the file, the entry and
     // what was expected.
