@@ -69,6 +69,13 @@ namespace fdem
     build_contact();
     void
     relax();
+    // One step of the integrator, then the free surfaces that broken
+    // interfaces opened are handed to the contact search.
+    void
+    step(double dt, bool keep_level);
+    void
+                 update_crack_surfaces();
+    unsigned int crack_topology = 0;
     double
     total_energy(std::vector<EnergyTerm> &terms);
     std::string
@@ -521,6 +528,46 @@ namespace fdem
   }
 
   void
+  Simulation::Impl::step(const double dt, const bool keep_level)
+  {
+    integrator.step(s, dt, keep_level);
+    if (interfaces.topology_version() != crack_topology)
+      update_crack_surfaces();
+  }
+
+  void
+  Simulation::Impl::update_crack_surfaces()
+  {
+    crack_topology = interfaces.topology_version();
+    if (!prm.contact.enabled)
+      return;
+    fragments.update(interfaces);
+    // Broken edges of each body as vertex pairs of its triangulation: both
+    // faces of a crack become contact surfaces, and the cells on either
+    // side contact each other once they belong to different fragments.
+    std::vector<std::set<std::pair<unsigned int, unsigned int>>> broken(
+      bodies.size());
+    for (const unsigned int i : interfaces.broken_interfaces())
+      {
+        const auto &loc  = interfaces.location(i);
+        const auto &body = *bodies[loc.body];
+        // A coarse mesh: the active cell index is the index on level 0.
+        const dealii::TriaActiveIterator<dealii::CellAccessor<2>> cell(
+          &body.triangulation, 0, loc.cell_a);
+        unsigned int a = cell->face(loc.face_a)->vertex_index(0);
+        unsigned int b = cell->face(loc.face_a)->vertex_index(1);
+        broken[loc.body].insert({std::min(a, b), std::max(a, b)});
+      }
+    for (const auto &b : bodies)
+      if (b->discontinuous && !broken[b->index].empty())
+        contact.search().set_triangles(
+          b->index,
+          contact.search().body_triangles(*b,
+                                          broken[b->index],
+                                          fragments.cell_fragments(b->index)));
+  }
+
+  void
   Simulation::Impl::relax()
   {
     const auto &ip   = prm.initial_state;
@@ -538,7 +585,7 @@ namespace fdem
     for (unsigned long k = 0; k < ip.max_relaxation_steps; ++k)
       {
         s.time = 0;
-        integrator.step(s, dt);
+        step(dt, false);
         if (k % 10 == 0)
           {
             rx = s.fx;
@@ -651,6 +698,8 @@ namespace fdem
   void
   Simulation::reset_energy_balance()
   {
+    // A state set by hand has no previous half step to pair with.
+    impl->integrator.forget_level();
     std::vector<EnergyTerm> terms;
     impl->energy0      = impl->total_energy(terms);
     impl->energy_scale = 0;
@@ -662,7 +711,7 @@ namespace fdem
     if (!impl->initialized)
       initialize();
     for (unsigned long k = 0; k < n_steps; ++k)
-      impl->integrator.step(impl->s, impl->dt, k + 1 == n_steps);
+      impl->step(impl->dt, k + 1 == n_steps);
   }
 
   double
@@ -819,7 +868,7 @@ namespace fdem
         const double t_next = s.time + m.dt;
         const bool csv_due = op.csv_interval == 0 || t_next >= next_csv - eps ||
                              t_next >= t_end - eps;
-        m.integrator.step(s, m.dt, csv_due);
+        m.step(m.dt, csv_due);
         ++n;
         if (csv_due)
           {

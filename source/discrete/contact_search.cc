@@ -27,6 +27,15 @@ namespace fdem
   void
   ContactSearch::add_body(const Body &body)
   {
+    add_triangles(body_triangles(body, {}, {}));
+  }
+
+  std::vector<ContactSearch::Triangle>
+  ContactSearch::body_triangles(
+    const Body                                            &body,
+    const std::set<std::pair<unsigned int, unsigned int>> &broken_edges,
+    const std::vector<unsigned int>                       &cell_fragment) const
+  {
     const auto       &tria = body.triangulation;
     std::vector<bool> on_boundary(tria.n_vertices(), false);
     std::set<std::pair<unsigned int, unsigned int>> boundary_edges;
@@ -39,6 +48,12 @@ namespace fdem
             on_boundary[a] = on_boundary[b] = true;
             boundary_edges.insert({std::min(a, b), std::max(a, b)});
           }
+    // The faces of broken interfaces are free surfaces too (both sides).
+    for (const auto &e : broken_edges)
+      {
+        on_boundary[e.first] = on_boundary[e.second] = true;
+        boundary_edges.insert(e);
+      }
     const auto           &V = tria.get_vertices();
     std::vector<Triangle> tris;
     for (const auto &cell : tria.active_cell_iterators())
@@ -73,7 +88,8 @@ namespace fdem
             Triangle t;
             t.owner = body.index;
             t.cell  = 2 * c + h;
-            t.group = group_of(body.index, 0);
+            t.group = group_of(body.index,
+                               cell_fragment.empty() ? 0 : cell_fragment[c]);
             for (unsigned int e = 0; e < 3; ++e)
               {
                 t.point[e]           = body.first_node + nodes[lv[e]];
@@ -85,7 +101,7 @@ namespace fdem
             tris.push_back(t);
           }
       }
-    add_triangles(tris);
+    return tris;
   }
 
   void

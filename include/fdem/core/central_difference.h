@@ -57,6 +57,12 @@ namespace fdem
     }
     void
     swap_level(NodalState &s);
+    // Forgets the kept level (after the state was edited by hand).
+    void
+    forget_level()
+    {
+      have_old = false;
+    }
 
     // Largest eigenvalue of M^-1 K [1/s^2] for the linearisation of the
     // forces at the current positions, by power iteration on finite

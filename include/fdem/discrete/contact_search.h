@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -61,6 +62,17 @@ namespace fdem
     // penetrates less than one layer of cells.
     void
     add_body(const Body &body);
+
+    // The surface triangles of a body: cells that touch its boundary or a
+    // broken edge (vertex pairs of the body's triangulation, both sides of
+    // a crack), in the group of their fragment (cell_fragment per active
+    // cell; empty: all in fragment 0). Free edges are the boundary and
+    // broken edges.
+    std::vector<Triangle>
+    body_triangles(
+      const Body                                            &body,
+      const std::set<std::pair<unsigned int, unsigned int>> &broken_edges,
+      const std::vector<unsigned int> &cell_fragment) const;
 
     // Hook for fracture and fragmentation: replaces the contact triangles
     // of one owner, e.g. by the cells with a boundary edge or an edge on a
