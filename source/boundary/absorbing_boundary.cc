@@ -2,6 +2,7 @@
 #include <deal.II/fe/fe_values.h>
 
 #include <fdem/boundary/absorbing_boundary.h>
+#include <fdem/core/parallel.h>
 #include <fdem/fe/body.h>
 
 #include <algorithm>
@@ -109,18 +110,21 @@ namespace fdem
     vx_before.resize(n);
     vy_before.resize(n);
     step_dt = dt;
-    for (std::size_t k = 0; k < n; ++k)
-      {
-        const auto  &d  = damping_[k];
-        const double ux = hx[k] >= 0 ? v[hx[k]] : 0.;
-        const double uy = hy[k] >= 0 ? v[hy[k]] : 0.;
-        fx_in[k]        = 2 * (d.cxx * ux + d.cxy * uy);
-        fy_in[k]        = 2 * (d.cxy * ux + d.cyy * uy);
-        s.fx[d.node] += fx_in[k];
-        s.fy[d.node] += fy_in[k];
-        vx_before[k] = s.vx[d.node];
-        vy_before[k] = s.vy[d.node];
-      }
+    // One node per entry: the entries are independent work items.
+    parallel::for_range(n, [&](const std::size_t k0, const std::size_t k1) {
+      for (std::size_t k = k0; k < k1; ++k)
+        {
+          const auto  &d  = damping_[k];
+          const double ux = hx[k] >= 0 ? v[hx[k]] : 0.;
+          const double uy = hy[k] >= 0 ? v[hy[k]] : 0.;
+          fx_in[k]        = 2 * (d.cxx * ux + d.cxy * uy);
+          fy_in[k]        = 2 * (d.cxy * ux + d.cyy * uy);
+          s.fx[d.node] += fx_in[k];
+          s.fy[d.node] += fy_in[k];
+          vx_before[k] = s.vx[d.node];
+          vy_before[k] = s.vy[d.node];
+        }
+    });
   }
 
   void

@@ -1,5 +1,6 @@
 #include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/core/central_difference.h>
+#include <fdem/core/parallel.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,8 +40,11 @@ namespace fdem
   void
   CentralDifference::compute_forces(NodalState &s, const double dt)
   {
-    std::fill(s.fx.begin(), s.fx.end(), 0.);
-    std::fill(s.fy.begin(), s.fy.end(), 0.);
+    parallel::for_range(s.n_nodes(),
+                        [&](const std::size_t i0, const std::size_t i1) {
+                          std::fill(s.fx.begin() + i0, s.fx.begin() + i1, 0.);
+                          std::fill(s.fy.begin() + i0, s.fy.begin() + i1, 0.);
+                        });
     for (auto *c : contributors)
       c->add_forces(s, dt);
   }
@@ -75,42 +79,50 @@ namespace fdem
     if (local_damping > 0)
       {
         const double a = local_damping;
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            const double gx = fx[i] - a * std::abs(fx[i]) *
-                                        (vx[i] > 0 ? 1 :
-                                         vx[i] < 0 ? -1 :
-                                                     0);
-            const double gy = fy[i] - a * std::abs(fy[i]) *
-                                        (vy[i] > 0 ? 1 :
-                                         vy[i] < 0 ? -1 :
-                                                     0);
-            vx[i] += dt * gx * im[i];
-            vy[i] += dt * gy * im[i];
-          }
+        parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
+          for (std::size_t i = i0; i < i1; ++i)
+            {
+              const double gx = fx[i] - a * std::abs(fx[i]) *
+                                          (vx[i] > 0 ? 1 :
+                                           vx[i] < 0 ? -1 :
+                                                       0);
+              const double gy = fy[i] - a * std::abs(fy[i]) *
+                                          (vy[i] > 0 ? 1 :
+                                           vy[i] < 0 ? -1 :
+                                                       0);
+              vx[i] += dt * gx * im[i];
+              vy[i] += dt * gy * im[i];
+            }
+        });
       }
     else
-      for (std::size_t i = 0; i < n; ++i)
-        {
-          vx[i] += dt * fx[i] * im[i];
-          vy[i] += dt * fy[i] * im[i];
-        }
+      parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
+        for (std::size_t i = i0; i < i1; ++i)
+          {
+            vx[i] += dt * fx[i] * im[i];
+            vy[i] += dt * fy[i] * im[i];
+          }
+      });
     // Damped nodes: (M + dt/2 C) v+ = M v* - dt/2 C v-, where
     // M v* = M v- + dt f is the undamped update just made.
-    for (std::size_t k = 0; k < nd; ++k)
-      {
-        const auto  &d = damped[k];
-        const double m = s.mass[d.node], h = 0.5 * dt;
-        const double ax = vm[2 * k], ay = vm[2 * k + 1];
-        const double rx  = m * vx[d.node] - h * (d.cxx * ax + d.cxy * ay);
-        const double ry  = m * vy[d.node] - h * (d.cxy * ax + d.cyy * ay);
-        const double a11 = m + h * d.cxx, a12 = h * d.cxy, a22 = m + h * d.cyy;
-        const double det = a11 * a22 - a12 * a12;
-        vx[d.node]       = (a22 * rx - a12 * ry) / det;
-        vy[d.node]       = (a11 * ry - a12 * rx) / det;
-        vf[2 * k]        = vx[d.node];
-        vf[2 * k + 1]    = vy[d.node];
-      }
+    // One node per damped entry: independent work items.
+    parallel::for_range(nd, [&](const std::size_t k0, const std::size_t k1) {
+      for (std::size_t k = k0; k < k1; ++k)
+        {
+          const auto  &d = damped[k];
+          const double m = s.mass[d.node], h = 0.5 * dt;
+          const double ax = vm[2 * k], ay = vm[2 * k + 1];
+          const double rx  = m * vx[d.node] - h * (d.cxx * ax + d.cxy * ay);
+          const double ry  = m * vy[d.node] - h * (d.cxy * ax + d.cyy * ay);
+          const double a11 = m + h * d.cxx, a12 = h * d.cxy,
+                       a22 = m + h * d.cyy;
+          const double det = a11 * a22 - a12 * a12;
+          vx[d.node]       = (a22 * rx - a12 * ry) / det;
+          vy[d.node]       = (a11 * ry - a12 * rx) / det;
+          vf[2 * k]        = vx[d.node];
+          vf[2 * k + 1]    = vy[d.node];
+        }
+    });
     if (constraints)
       constraints->apply(s, s.time + 0.5 * dt);
     // Energy dissipated by each contributor's damping: the damping force
@@ -143,11 +155,13 @@ namespace fdem
         y_old = s.y;
       }
     double *x = s.x.data(), *y = s.y.data();
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        x[i] += dt * vx[i];
-        y[i] += dt * vy[i];
-      }
+    parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i)
+        {
+          x[i] += dt * vx[i];
+          y[i] += dt * vy[i];
+        }
+    });
     s.time += dt;
     ++s.step;
     for (auto *c : contributors)

@@ -1,5 +1,6 @@
 #include <deal.II/base/quadrature_lib.h>
 
+#include <fdem/core/parallel.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/fe/body.h>
 
@@ -224,6 +225,17 @@ namespace fdem
     for (unsigned int i = 0; i < n; ++i)
       if (state[i] != broken_state)
         active.push_back(i);
+    // The scatter through a buffer: slot 4 i + j holds what interface i
+    // adds to its node j; nodes are numbered from first_node.
+    const auto [lo, hi] =
+      std::minmax_element(node_list.begin(), node_list.end());
+    first_node = node_list.empty() ? 0 : *lo;
+    std::vector<unsigned int> node_of_slot(node_list.size());
+    for (std::size_t j = 0; j < node_list.size(); ++j)
+      node_of_slot[j] = node_list[j] - first_node;
+    incidence.build(node_of_slot, node_list.empty() ? 0 : *hi - *lo + 1);
+    buffer_x.resize(node_list.size());
+    buffer_y.resize(node_list.size());
     // No allocation in the step loop.
     damaged_list.reserve(n);
     newly_damaged.reserve(n);
@@ -329,47 +341,77 @@ namespace fdem
     const bool grow = dt > 0;
     if (grow)
       {
-        newly_damaged.clear();
         have_trial = true;
         trial_time = s.time;
       }
-    const double *x  = s.x.data();
-    const double *y  = s.y.data();
-    double       *fx = s.fx.data();
-    double       *fy = s.fy.data();
-    for (const unsigned int i : active)
+    const std::size_t n_chunks =
+      (active.size() + parallel::chunk_size - 1) / parallel::chunk_size;
+    if (newly_damaged_per_chunk.size() < n_chunks)
+      newly_damaged_per_chunk.resize(n_chunks);
+    for (auto &list : newly_damaged_per_chunk)
+      list.clear();
+    // Interface forces into the buffer (threads never write to one node),
+    // then a gather per node in the order of the interfaces.
+    parallel::for_range(active.size(),
+                        [&](const std::size_t k0, const std::size_t k1) {
+                          interface_forces(s, grow, k0, k1);
+                        });
+    parallel::for_range(incidence.n_nodes(),
+                        [&](const std::size_t i0, const std::size_t i1) {
+                          gather_forces(s, i0, i1);
+                        });
+    if (grow)
       {
+        newly_damaged.clear();
+        for (const auto &list : newly_damaged_per_chunk)
+          newly_damaged.insert(newly_damaged.end(), list.begin(), list.end());
+      }
+  }
+
+  void
+  CohesiveInterfaces::interface_forces(const NodalState &s,
+                                       const bool        grow,
+                                       const std::size_t k0,
+                                       const std::size_t k1)
+  {
+    const double *x     = s.x.data();
+    const double *y     = s.y.data();
+    double       *bx    = buffer_x.data();
+    double       *by    = buffer_y.data();
+    auto         &newly = newly_damaged_per_chunk[k0 / parallel::chunk_size];
+    for (std::size_t k = k0; k < k1; ++k)
+      {
+        const unsigned int  i  = active[k];
         const unsigned int *nd = &node_list[4 * i];
-        Kinematics          k;
-        kinematics(nd, x, y, k);
+        Kinematics          kin;
+        kinematics(nd, x, y, kin);
         if (state[i] == intact_state)
           {
             const IntactBond &bd   = bonds[i];
             bool              over = false;
             if (grow)
               for (unsigned int e = 0; e < 2; ++e)
-                over = over || k.o[e] > bd.o_p ||
-                       std::abs(k.s[e]) >
-                         bd.s_p0 + (k.o[e] < 0 ? -k.o[e] * bd.q : 0.);
+                over = over || kin.o[e] > bd.o_p ||
+                       std::abs(kin.s[e]) >
+                         bd.s_p0 + (kin.o[e] < 0 ? -kin.o[e] * bd.q : 0.);
             if (!over)
               {
                 for (unsigned int e = 0; e < 2; ++e)
                   {
-                    const unsigned int a = nd[e], b = nd[2 + e];
-                    const double       fo = bd.k_n * k.o[e];
-                    const double       fs = bd.k_t * k.s[e];
-                    const double       gx = fo * k.nx + fs * k.tx;
-                    const double       gy = fo * k.ny + fs * k.ty;
-                    fx[a] += gx;
-                    fy[a] += gy;
-                    fx[b] -= gx;
-                    fy[b] -= gy;
+                    const double fo   = bd.k_n * kin.o[e];
+                    const double fs   = bd.k_t * kin.s[e];
+                    const double gx   = fo * kin.nx + fs * kin.tx;
+                    const double gy   = fo * kin.ny + fs * kin.ty;
+                    bx[4 * i + e]     = gx;
+                    by[4 * i + e]     = gy;
+                    bx[4 * i + 2 + e] = -gx;
+                    by[4 * i + 2 + e] = -gy;
                   }
                 continue;
               }
             // Beyond the strength (Mohr-Coulomb with tension cut-off) at
             // one end at least: the interface starts to soften.
-            newly_damaged.push_back(i);
+            newly.push_back(i);
           }
         double sg[2], ta[2];
         for (unsigned int e = 0; e < 2; ++e)
@@ -377,8 +419,8 @@ namespace fdem
             PointState  tmp;
             PointState &p = grow ? trial[2 * i + e] : tmp;
             evaluate(i,
-                     k.o[e],
-                     k.s[e],
+                     kin.o[e],
+                     kin.s[e],
                      state[i] == intact_state ? 0. : damage[2 * i + e],
                      grow,
                      p);
@@ -388,14 +430,38 @@ namespace fdem
         const double w = 0.5 * length[i];
         for (unsigned int e = 0; e < 2; ++e)
           {
-            const unsigned int a = nd[e], b = nd[2 + e];
-            const double       gx = w * (sg[e] * k.nx + ta[e] * k.tx);
-            const double       gy = w * (sg[e] * k.ny + ta[e] * k.ty);
-            fx[a] += gx;
-            fy[a] += gy;
-            fx[b] -= gx;
-            fy[b] -= gy;
+            const double gx   = w * (sg[e] * kin.nx + ta[e] * kin.tx);
+            const double gy   = w * (sg[e] * kin.ny + ta[e] * kin.ty);
+            bx[4 * i + e]     = gx;
+            by[4 * i + e]     = gy;
+            bx[4 * i + 2 + e] = -gx;
+            by[4 * i + 2 + e] = -gy;
           }
+      }
+  }
+
+  void
+  CohesiveInterfaces::gather_forces(NodalState       &s,
+                                    const std::size_t i0,
+                                    const std::size_t i1) const
+  {
+    const double *bx = buffer_x.data();
+    const double *by = buffer_y.data();
+    for (std::size_t i = i0; i < i1; ++i)
+      {
+        const std::size_t node = first_node + i;
+        double            fx = s.fx[node], fy = s.fy[node];
+        for (unsigned int j = incidence.begin[i]; j < incidence.begin[i + 1];
+             ++j)
+          {
+            const unsigned int slot = incidence.slots[j];
+            if (state[slot / 4] == broken_state)
+              continue;
+            fx += bx[slot];
+            fy += by[slot];
+          }
+        s.fx[node] = fx;
+        s.fy[node] = fy;
       }
   }
 

@@ -1,3 +1,4 @@
+#include <fdem/core/parallel.h>
 #include <fdem/discrete/potential_contact_force.h>
 
 #include <algorithm>
@@ -454,195 +455,242 @@ namespace fdem
     const auto        &tris  = search_.triangles();
     const auto        &cands = search_.candidates();
     const unsigned int nn    = search_.n_nodes_total();
-    double            *fx = s.fx.data(), *fy = s.fy.data();
-    auto               vel = [&](const unsigned int p, const unsigned int d) {
+    auto               vel   = [&](const unsigned int p, const unsigned int d) {
       return p < nn ? (d ? s.vy[p] : s.vx[p]) : 0.;
     };
-    auto add = [&](const unsigned int p, const double gx, const double gy) {
+    auto add = [&](ContactChunk      &out,
+                   const unsigned int p,
+                   const double       gx,
+                   const double       gy) {
       if (p < nn)
-        {
-          fx[p] += gx;
-          fy[p] += gy;
-        }
+        out.adds.push_back({p, gx, gy});
     };
 
-    std::vector<PairForce> pf;
-    pf.reserve(16);
-    for (unsigned int k = 0; k < keys.size(); ++k)
+    // The contacts (runs of candidates with one first triangle) in chunks
+    // of a fixed size over threads. Each chunk lists its nodal forces in
+    // the order of a serial loop; they are added below chunk by chunk, so
+    // the forces are those of the serial loop, bit for bit, for any thread
+    // count.
+    const std::size_t n_chunks =
+      (keys.size() + parallel::chunk_size - 1) / parallel::chunk_size;
+    if (contact_chunks.size() < n_chunks)
+      contact_chunks.resize(n_chunks);
+    for (auto &c : contact_chunks)
       {
-        Pending       &pd     = pending[k];
-        const History &old    = history[k];
-        pd                    = Pending();
-        const unsigned int ci = cands[key_begin[k]].first;
-        const auto        &tc = tris[ci];
-        double             X[6][2];
-        for (unsigned int i = 0; i < 3; ++i)
-          {
-            X[i][0] = search_.px(s, tc.point[i]);
-            X[i][1] = search_.py(s, tc.point[i]);
-          }
-        const double cb[4] = {std::min({X[0][0], X[1][0], X[2][0]}),
-                              std::max({X[0][0], X[1][0], X[2][0]}),
-                              std::min({X[0][1], X[1][1], X[2][1]}),
-                              std::max({X[0][1], X[1][1], X[2][1]})};
-        pf.clear();
-        double       N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
-        unsigned int other = 0;
-        for (unsigned int q = key_begin[k]; q < key_begin[k + 1]; ++q)
-          {
-            const unsigned int tj = cands[q].second;
-            const auto        &tt = tris[tj];
-            for (unsigned int i = 0; i < 3; ++i)
-              {
-                X[3 + i][0] = search_.px(s, tt.point[i]);
-                X[3 + i][1] = search_.py(s, tt.point[i]);
-              }
-            if (std::max({X[3][0], X[4][0], X[5][0]}) < cb[0] ||
-                std::min({X[3][0], X[4][0], X[5][0]}) > cb[1] ||
-                std::max({X[3][1], X[4][1], X[5][1]}) < cb[2] ||
-                std::min({X[3][1], X[4][1], X[5][1]}) > cb[3])
-              continue;
-            const Law &law = laws[tc.owner * n_owners + tt.owner];
-            PairForce  r;
-            if (!pair_force(X, tc.free_edges, tt.free_edges, law.penalty, r))
-              continue;
-            if (pf.empty())
-              other = tt.owner;
-            r.target              = tj;
-            const double Tc[3][2] = {{X[0][0], X[0][1]},
-                                     {X[1][0], X[1][1]},
-                                     {X[2][0], X[2][1]}};
-            const double Tt[3][2] = {{X[3][0], X[3][1]},
-                                     {X[4][0], X[4][1]},
-                                     {X[5][0], X[5][1]}};
-            barycentric(Tc, r.P, r.bc);
-            barycentric(Tt, r.P, r.bt);
-            for (unsigned int d = 0; d < 2; ++d)
-              {
-                double v = 0;
-                for (unsigned int i = 0; i < 3; ++i)
-                  v += r.bc[i] * vel(tc.point[i], d) -
-                       r.bt[i] * vel(tt.point[i], d);
-                vr[d] += r.w * v;
-              }
-            N[0] += r.F[0];
-            N[1] += r.F[1];
-            wsum += r.w;
-            pf.push_back(r);
-          }
-        const int jp =
-          tri_joint_point[ci] >= 0 &&
-              joints[joint_points_[tri_joint_point[ci]].joint].owner_b ==
-                other ?
-            tri_joint_point[ci] :
-            -1;
-        if (pf.empty())
-          {
-            // Contact lost: the energy of the stick spring is released.
-            pd.joint_point = tri_joint_point[ci];
-            continue;
-          }
-        pd.active      = true;
-        pd.joint_point = jp;
-        const Law &law = laws[tc.owner * n_owners + other];
-        active_pairs += pf.size();
-        const double Nn = std::hypot(N[0], N[1]);
-        const double nx = Nn > 0 ? N[0] / Nn : 0, ny = Nn > 0 ? N[1] / Nn : 0;
-        const double tx = -ny, ty = nx;
-
-        // Dissipative impact law on the normalised overlap a.
-        const double a     = Nn / (law.penalty * tri_length[ci]);
-        double       scale = 1;
-        pd.h.a_max         = std::max(a, old.a_max);
-        if (a < old.a_max && law.exponent != 1)
-          scale = std::pow(a / old.a_max, law.exponent - 1);
-        const double normal = scale * Nn;
-        pd.normal           = normal;
-        sum_normal += normal;
-
-        // Viscous normal damping (Cundall & Strack 1979), a fraction of the
-        // critical damping of the contact stiffness 6 p L / h on the mass of
-        // the contact triangle; it may at most cancel the normal force.
-        double damping = 0;
-        if (law.damping_ratio > 0)
-          {
-            double m = 0;
-            for (const unsigned int p : tc.point)
-              if (p < nn)
-                m += s.mass[p];
-            const double kn = 6 * law.penalty * tri_length[ci] / tri_height[ci];
-            const double vn = (vr[0] * nx + vr[1] * ny) / wsum;
-            damping         = std::max(-normal,
-                               -2 * law.damping_ratio * std::sqrt(kn * m) * vn);
-          }
-
-        // Tangential stick spring, capped by Coulomb or by the joint law.
-        double kt, Tmax;
-        if (jp >= 0)
-          {
-            const auto &J = joints[joint_points_[jp].joint];
-            const auto  L = joint_points_[jp].length;
-            kt            = J.law.tangential_penalty * L;
-            const double u =
-              joint_points_[jp].slip + (old.k > 0 ? std::abs(old.T) / kt : 0);
-            Tmax = J.law.strength(normal / L, u) * L;
-          }
-        else
-          {
-            kt = law.tangential_ratio * 3 * law.penalty * tri_length[ci] /
-                 tri_height[ci];
-            Tmax = law.tan_friction * normal;
-          }
-        const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
-        // A change of stiffness (a new joint point length) rescales the
-        // spring at constant elastic displacement.
-        const double T0 = old.k > 0 ? old.T * kt / old.k : 0;
-        const double Tt = T0 - kt * du;
-        double       T  = Tt;
-        if (std::abs(Tt) > Tmax)
-          {
-            // Return mapping: the plastic slip is the excess of the trial
-            // force over the stiffness.
-            T       = std::copysign(Tmax, Tt);
-            pd.slip = std::abs(Tt - T) / kt;
-          }
-        pd.h.T     = T;
-        pd.h.k     = kt;
-        pd.damping = damping;
-        pd.t[0]    = tx;
-        pd.t[1]    = ty;
-        pd.n[0]    = nx;
-        pd.n[1]    = ny;
-        pd.begin   = levers.size();
-
-        for (const auto &r : pf)
-          {
-            const auto  &tt = tris[r.target];
-            const double om = r.w / wsum;
-            for (unsigned int i = 0; i < 6; ++i)
-              {
-                const unsigned int p = i < 3 ? tc.point[i] : tt.point[i - 3];
-                add(p, scale * r.f[i][0], scale * r.f[i][1]);
-                if (scale < 1 && p < nn)
-                  removed.push_back(
-                    {p, {{(1 - scale) * r.f[i][0], (1 - scale) * r.f[i][1]}}});
-              }
-            // Tangential and damping forces at the pair's point, on c
-            // through its barycentric coordinates, on t against them.
-            const double gx = om * (T * tx + damping * nx);
-            const double gy = om * (T * ty + damping * ny);
-            for (unsigned int i = 0; i < 3; ++i)
-              {
-                add(tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
-                add(tt.point[i], -r.bt[i] * gx, -r.bt[i] * gy);
-                if (tc.point[i] < nn)
-                  levers.push_back({tc.point[i], om * r.bc[i]});
-                if (tt.point[i] < nn)
-                  levers.push_back({tt.point[i], -om * r.bt[i]});
-              }
-          }
-        pd.end = levers.size();
+        c.adds.clear();
+        c.removed.clear();
+        c.levers.clear();
+        c.active_pairs = 0;
+        c.k0 = c.k1 = 0;
       }
+    const auto contacts = [&](const std::size_t k0, const std::size_t k1) {
+      ContactChunk &out = contact_chunks[k0 / parallel::chunk_size];
+      out.k0            = k0;
+      out.k1            = k1;
+      std::vector<PairForce> pf;
+      pf.reserve(16);
+      for (std::size_t k = k0; k < k1; ++k)
+        {
+          Pending       &pd     = pending[k];
+          const History &old    = history[k];
+          pd                    = Pending();
+          const unsigned int ci = cands[key_begin[k]].first;
+          const auto        &tc = tris[ci];
+          double             X[6][2];
+          for (unsigned int i = 0; i < 3; ++i)
+            {
+              X[i][0] = search_.px(s, tc.point[i]);
+              X[i][1] = search_.py(s, tc.point[i]);
+            }
+          const double cb[4] = {std::min({X[0][0], X[1][0], X[2][0]}),
+                                std::max({X[0][0], X[1][0], X[2][0]}),
+                                std::min({X[0][1], X[1][1], X[2][1]}),
+                                std::max({X[0][1], X[1][1], X[2][1]})};
+          pf.clear();
+          double       N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
+          unsigned int other = 0;
+          for (unsigned int q = key_begin[k]; q < key_begin[k + 1]; ++q)
+            {
+              const unsigned int tj = cands[q].second;
+              const auto        &tt = tris[tj];
+              for (unsigned int i = 0; i < 3; ++i)
+                {
+                  X[3 + i][0] = search_.px(s, tt.point[i]);
+                  X[3 + i][1] = search_.py(s, tt.point[i]);
+                }
+              if (std::max({X[3][0], X[4][0], X[5][0]}) < cb[0] ||
+                  std::min({X[3][0], X[4][0], X[5][0]}) > cb[1] ||
+                  std::max({X[3][1], X[4][1], X[5][1]}) < cb[2] ||
+                  std::min({X[3][1], X[4][1], X[5][1]}) > cb[3])
+                continue;
+              const Law &law = laws[tc.owner * n_owners + tt.owner];
+              PairForce  r;
+              if (!pair_force(X, tc.free_edges, tt.free_edges, law.penalty, r))
+                continue;
+              if (pf.empty())
+                other = tt.owner;
+              r.target              = tj;
+              const double Tc[3][2] = {{X[0][0], X[0][1]},
+                                       {X[1][0], X[1][1]},
+                                       {X[2][0], X[2][1]}};
+              const double Tt[3][2] = {{X[3][0], X[3][1]},
+                                       {X[4][0], X[4][1]},
+                                       {X[5][0], X[5][1]}};
+              barycentric(Tc, r.P, r.bc);
+              barycentric(Tt, r.P, r.bt);
+              for (unsigned int d = 0; d < 2; ++d)
+                {
+                  double v = 0;
+                  for (unsigned int i = 0; i < 3; ++i)
+                    v += r.bc[i] * vel(tc.point[i], d) -
+                         r.bt[i] * vel(tt.point[i], d);
+                  vr[d] += r.w * v;
+                }
+              N[0] += r.F[0];
+              N[1] += r.F[1];
+              wsum += r.w;
+              pf.push_back(r);
+            }
+          const int jp =
+            tri_joint_point[ci] >= 0 &&
+                joints[joint_points_[tri_joint_point[ci]].joint].owner_b ==
+                  other ?
+              tri_joint_point[ci] :
+              -1;
+          if (pf.empty())
+            {
+              // Contact lost: the energy of the stick spring is released.
+              pd.joint_point = tri_joint_point[ci];
+              continue;
+            }
+          pd.active      = true;
+          pd.joint_point = jp;
+          const Law &law = laws[tc.owner * n_owners + other];
+          out.active_pairs += pf.size();
+          const double Nn = std::hypot(N[0], N[1]);
+          const double nx = Nn > 0 ? N[0] / Nn : 0, ny = Nn > 0 ? N[1] / Nn : 0;
+          const double tx = -ny, ty = nx;
+
+          // Dissipative impact law on the normalised overlap a.
+          const double a     = Nn / (law.penalty * tri_length[ci]);
+          double       scale = 1;
+          pd.h.a_max         = std::max(a, old.a_max);
+          if (a < old.a_max && law.exponent != 1)
+            scale = std::pow(a / old.a_max, law.exponent - 1);
+          const double normal = scale * Nn;
+          pd.normal           = normal;
+
+          // Viscous normal damping (Cundall & Strack 1979), a fraction of the
+          // critical damping of the contact stiffness 6 p L / h on the mass of
+          // the contact triangle; it may at most cancel the normal force.
+          double damping = 0;
+          if (law.damping_ratio > 0)
+            {
+              double m = 0;
+              for (const unsigned int p : tc.point)
+                if (p < nn)
+                  m += s.mass[p];
+              const double kn =
+                6 * law.penalty * tri_length[ci] / tri_height[ci];
+              const double vn = (vr[0] * nx + vr[1] * ny) / wsum;
+              damping =
+                std::max(-normal,
+                         -2 * law.damping_ratio * std::sqrt(kn * m) * vn);
+            }
+
+          // Tangential stick spring, capped by Coulomb or by the joint law.
+          double kt, Tmax;
+          if (jp >= 0)
+            {
+              const auto &J = joints[joint_points_[jp].joint];
+              const auto  L = joint_points_[jp].length;
+              kt            = J.law.tangential_penalty * L;
+              const double u =
+                joint_points_[jp].slip + (old.k > 0 ? std::abs(old.T) / kt : 0);
+              Tmax = J.law.strength(normal / L, u) * L;
+            }
+          else
+            {
+              kt = law.tangential_ratio * 3 * law.penalty * tri_length[ci] /
+                   tri_height[ci];
+              Tmax = law.tan_friction * normal;
+            }
+          const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
+          // A change of stiffness (a new joint point length) rescales the
+          // spring at constant elastic displacement.
+          const double T0 = old.k > 0 ? old.T * kt / old.k : 0;
+          const double Tt = T0 - kt * du;
+          double       T  = Tt;
+          if (std::abs(Tt) > Tmax)
+            {
+              // Return mapping: the plastic slip is the excess of the trial
+              // force over the stiffness.
+              T       = std::copysign(Tmax, Tt);
+              pd.slip = std::abs(Tt - T) / kt;
+            }
+          pd.h.T     = T;
+          pd.h.k     = kt;
+          pd.damping = damping;
+          pd.t[0]    = tx;
+          pd.t[1]    = ty;
+          pd.n[0]    = nx;
+          pd.n[1]    = ny;
+          pd.begin   = out.levers.size();
+
+          for (const auto &r : pf)
+            {
+              const auto  &tt = tris[r.target];
+              const double om = r.w / wsum;
+              for (unsigned int i = 0; i < 6; ++i)
+                {
+                  const unsigned int p = i < 3 ? tc.point[i] : tt.point[i - 3];
+                  add(out, p, scale * r.f[i][0], scale * r.f[i][1]);
+                  if (scale < 1 && p < nn)
+                    out.removed.push_back(
+                      {p,
+                       {{(1 - scale) * r.f[i][0], (1 - scale) * r.f[i][1]}}});
+                }
+              // Tangential and damping forces at the pair's point, on c
+              // through its barycentric coordinates, on t against them.
+              const double gx = om * (T * tx + damping * nx);
+              const double gy = om * (T * ty + damping * ny);
+              for (unsigned int i = 0; i < 3; ++i)
+                {
+                  add(out, tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
+                  add(out, tt.point[i], -r.bt[i] * gx, -r.bt[i] * gy);
+                  if (tc.point[i] < nn)
+                    out.levers.push_back({tc.point[i], om * r.bc[i]});
+                  if (tt.point[i] < nn)
+                    out.levers.push_back({tt.point[i], -om * r.bt[i]});
+                }
+            }
+          pd.end = out.levers.size();
+        }
+    };
+    parallel::for_range(keys.size(), contacts);
+
+    double *fx = s.fx.data(), *fy = s.fy.data();
+    for (auto &c : contact_chunks)
+      {
+        for (const auto &a : c.adds)
+          {
+            fx[a.node] += a.gx;
+            fy[a.node] += a.gy;
+          }
+        const unsigned int offset = levers.size();
+        levers.insert(levers.end(), c.levers.begin(), c.levers.end());
+        removed.insert(removed.end(), c.removed.begin(), c.removed.end());
+        active_pairs += c.active_pairs;
+        for (std::size_t k = c.k0; k < c.k1; ++k)
+          if (pending[k].active)
+            {
+              pending[k].begin += offset;
+              pending[k].end += offset;
+            }
+      }
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      if (pending[k].active)
+        sum_normal += pending[k].normal;
     seconds_total +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
         .count();

@@ -1,8 +1,10 @@
 #include <deal.II/fe/fe_values.h>
 
+#include <fdem/core/parallel.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -71,11 +73,20 @@ namespace fdem
              0.5 * lambda * lj * lj;
     }
 
+    // Cells [e0, e1) of a triangle block. Without a buffer (bx == nullptr)
+    // the forces are added to the nodes directly, which is safe from
+    // several threads when no two cells share a node (fracturable bodies);
+    // with one, cell e writes what it adds to its nodes 0, 1, 2 into
+    // slots 3e, 3e + 1, 3e + 2 for gather_forces().
     template <bool viscous>
     double
-    triangle_forces(const ContinuumForces::Block &blk, NodalState &s)
+    triangle_forces(const ContinuumForces::Block &blk,
+                    NodalState                   &s,
+                    const std::size_t             e0,
+                    const std::size_t             e1,
+                    double                       *bx,
+                    double                       *by)
     {
-      const unsigned int  n  = blk.n_cells();
       const unsigned int *nd = blk.nodes.data();
       const double       *g  = blk.grad.data();
       const double       *w  = blk.JxW.data();
@@ -87,7 +98,7 @@ namespace fdem
       double             *fy = s.fy.data();
       const double        mu = blk.mu, lambda = blk.lambda, eta = blk.eta;
       double              dissipation_rate = 0;
-      for (unsigned int e = 0; e < n; ++e)
+      for (std::size_t e = e0; e < e1; ++e)
         {
           const unsigned int n0 = nd[3 * e], n1 = nd[3 * e + 1],
                              n2 = nd[3 * e + 2];
@@ -114,25 +125,44 @@ namespace fdem
           const double f1y = A * (P[2] * g1x + P[3] * g1y);
           const double f2x = A * (P[0] * g2x + P[1] * g2y);
           const double f2y = A * (P[2] * g2x + P[3] * g2y);
-          fx[n1] -= f1x;
-          fy[n1] -= f1y;
-          fx[n2] -= f2x;
-          fy[n2] -= f2y;
-          fx[n0] += f1x + f2x;
-          fy[n0] += f1y + f2y;
+          if (bx == nullptr)
+            {
+              fx[n1] -= f1x;
+              fy[n1] -= f1y;
+              fx[n2] -= f2x;
+              fy[n2] -= f2y;
+              fx[n0] += f1x + f2x;
+              fy[n0] += f1y + f2y;
+            }
+          else
+            {
+              bx[3 * e]     = f1x + f2x;
+              by[3 * e]     = f1y + f2y;
+              bx[3 * e + 1] = -f1x;
+              by[3 * e + 1] = -f1y;
+              bx[3 * e + 2] = -f2x;
+              by[3 * e + 2] = -f2y;
+            }
           if constexpr (viscous)
             dissipation_rate += A * power;
         }
       return dissipation_rate;
     }
 
+    // Cells [e0, e1) of any block, always into the buffer: what point q of
+    // cell e adds to its node k goes to slot (nq e + q) nn + k.
     template <bool viscous>
     double
-    general_forces(const ContinuumForces::Block &blk, NodalState &s)
+    general_forces(const ContinuumForces::Block &blk,
+                   const NodalState             &s,
+                   const std::size_t             e0,
+                   const std::size_t             e1,
+                   double                       *bx,
+                   double                       *by)
     {
       const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
       double             dissipation_rate = 0;
-      for (unsigned int e = 0; e < blk.n_cells(); ++e)
+      for (std::size_t e = e0; e < e1; ++e)
         {
           const unsigned int *nd = &blk.nodes[nn * e];
           for (unsigned int q = 0; q < nq; ++q)
@@ -170,8 +200,10 @@ namespace fdem
               const double A = blk.JxW[nq * e + q];
               for (unsigned int k = 0; k < nn; ++k)
                 {
-                  s.fx[nd[k]] -= A * (P[0] * g[2 * k] + P[1] * g[2 * k + 1]);
-                  s.fy[nd[k]] -= A * (P[2] * g[2 * k] + P[3] * g[2 * k + 1]);
+                  bx[(nq * e + q) * nn + k] =
+                    -(A * (P[0] * g[2 * k] + P[1] * g[2 * k + 1]));
+                  by[(nq * e + q) * nn + k] =
+                    -(A * (P[2] * g[2 * k] + P[3] * g[2 * k + 1]));
                 }
               if constexpr (viscous)
                 dissipation_rate += A * power;
@@ -211,6 +243,35 @@ namespace fdem
           F[1] += s.x[nd[k]] * g[2 * k + 1];
           F[2] += s.y[nd[k]] * g[2 * k];
           F[3] += s.y[nd[k]] * g[2 * k + 1];
+        }
+    }
+    // Adds the buffered cell forces to the nodes [i0, i1) of a block, each
+    // node's contributions in the order of its cells and points.
+    void
+    gather_forces(const ContinuumForces::Block &blk,
+                  NodalState                   &s,
+                  const std::size_t             i0,
+                  const std::size_t             i1)
+    {
+      const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
+      const auto        &inc = blk.incidence;
+      const double      *bx = blk.buffer_x.data(), *by = blk.buffer_y.data();
+      for (std::size_t i = i0; i < i1; ++i)
+        {
+          const std::size_t node = blk.first_node + i;
+          double            fx = s.fx[node], fy = s.fy[node];
+          for (unsigned int j = inc.begin[i]; j < inc.begin[i + 1]; ++j)
+            {
+              const unsigned int slot = inc.slots[j];
+              const unsigned int e = slot / nn, k = slot % nn;
+              for (unsigned int q = 0; q < nq; ++q)
+                {
+                  fx += bx[(nq * e + q) * nn + k];
+                  fy += by[(nq * e + q) * nn + k];
+                }
+            }
+          s.fx[node] = fx;
+          s.fy[node] = fy;
         }
     }
   } // namespace
@@ -260,6 +321,27 @@ namespace fdem
               }
           }
       }
+    // Cells that share nodes (continuous bodies) scatter through a buffer
+    // and a gather per node, so that threads never add to the same node
+    // and each node sums its terms in the same order for any thread count.
+    const auto [lo, hi] =
+      std::minmax_element(blk.nodes.begin(), blk.nodes.end());
+    blk.first_node                  = blk.nodes.empty() ? 0 : *lo;
+    const std::size_t n_block_nodes = blk.nodes.empty() ? 0 : *hi - *lo + 1;
+    std::vector<unsigned int> node_of_slot(blk.nodes.size());
+    for (std::size_t j = 0; j < blk.nodes.size(); ++j)
+      node_of_slot[j] = blk.nodes[j] - blk.first_node;
+    std::vector<unsigned int> count(n_block_nodes, 0);
+    bool                      shared = false;
+    for (const unsigned int i : node_of_slot)
+      shared = shared || ++count[i] > 1;
+    blk.buffered = shared || !(blk.n_q == 1 && blk.nodes_per_cell == 3);
+    if (blk.buffered)
+      {
+        blk.incidence.build(node_of_slot, n_block_nodes);
+        blk.buffer_x.resize(blk.nodes.size() * blk.n_q);
+        blk.buffer_y.resize(blk.nodes.size() * blk.n_q);
+      }
     blocks_.push_back(std::move(blk));
   }
 
@@ -267,14 +349,29 @@ namespace fdem
   ContinuumForces::add_forces(NodalState &s, const double dt)
   {
     double rate = 0;
-    for (const auto &blk : blocks_)
+    for (auto &blk : blocks_)
       {
-        const bool tri = blk.n_q == 1 && blk.nodes_per_cell == 3;
+        const bool tri   = blk.n_q == 1 && blk.nodes_per_cell == 3;
+        double    *bx    = blk.buffered ? blk.buffer_x.data() : nullptr;
+        double    *by    = blk.buffered ? blk.buffer_y.data() : nullptr;
+        const auto cells = [&](const std::size_t e0, const std::size_t e1) {
+          if (blk.eta > 0)
+            return tri ? triangle_forces<true>(blk, s, e0, e1, bx, by) :
+                         general_forces<true>(blk, s, e0, e1, bx, by);
+          else
+            return tri ? triangle_forces<false>(blk, s, e0, e1, bx, by) :
+                         general_forces<false>(blk, s, e0, e1, bx, by);
+        };
+        // The viscous power is summed chunk by chunk in a fixed order.
         if (blk.eta > 0)
-          rate +=
-            tri ? triangle_forces<true>(blk, s) : general_forces<true>(blk, s);
+          rate += parallel::sum_over_chunks(blk.n_cells(), cells);
         else
-          tri ? triangle_forces<false>(blk, s) : general_forces<false>(blk, s);
+          parallel::for_range(blk.n_cells(), cells);
+        if (blk.buffered)
+          parallel::for_range(blk.incidence.n_nodes(),
+                              [&](const std::size_t i0, const std::size_t i1) {
+                                gather_forces(blk, s, i0, i1);
+                              });
       }
     viscous_dissipation += rate * dt;
   }

@@ -1,3 +1,4 @@
+#include <fdem/core/parallel.h>
 #include <fdem/fe/gravity.h>
 
 namespace fdem
@@ -21,12 +22,14 @@ namespace fdem
   void
   Gravity::add_forces(NodalState &s, double)
   {
-    const std::size_t n = wx.size();
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        s.fx[i] += wx[i];
-        s.fy[i] += wy[i];
-      }
+    parallel::for_range(wx.size(),
+                        [&](const std::size_t i0, const std::size_t i1) {
+                          for (std::size_t i = i0; i < i1; ++i)
+                            {
+                              s.fx[i] += wx[i];
+                              s.fy[i] += wy[i];
+                            }
+                        });
   }
 
   void

@@ -2,6 +2,7 @@
 #define fdem_discrete_cohesive_interfaces_h
 
 #include <fdem/core/force_contributor.h>
+#include <fdem/core/parallel.h>
 
 #include <string>
 #include <utility>
@@ -222,6 +223,17 @@ namespace fdem
              bool         grow,
              PointState  &p) const;
 
+    // Forces of the active interfaces [k0, k1) into the buffer.
+    void
+    interface_forces(const NodalState &s,
+                     bool              grow,
+                     std::size_t       k0,
+                     std::size_t       k1);
+    // Adds the buffered forces of unbroken interfaces to the nodes
+    // first_node + [i0, i1), in the order of the interfaces.
+    void
+    gather_forces(NodalState &s, std::size_t i0, std::size_t i1) const;
+
     std::vector<Law> laws;
 
     // Per interface, read every step.
@@ -251,6 +263,14 @@ namespace fdem
     std::vector<PointState> trial;    // 2 per interface: at the last forces
     std::vector<PointState> previous; // 2 per interface: last committed
     std::vector<double>     energy_I, energy_II; // per interface [J/m]
+
+    // The scatter through a buffer: what interface i adds to its node j
+    // is in slot 4 i + j; the incidence lists the slots of each node.
+    unsigned int            first_node = 0;
+    parallel::NodeIncidence incidence;
+    std::vector<double>     buffer_x, buffer_y;
+    // Interfaces that started to soften, per chunk of the active list.
+    std::vector<std::vector<unsigned int>> newly_damaged_per_chunk;
 
     std::vector<unsigned int> damaged_list;          // damaged, not broken
     std::vector<unsigned int> newly_damaged;         // by the last add_forces

@@ -237,6 +237,22 @@ namespace fdem
     // their weights, for the work of those forces over the step.
     std::vector<std::pair<unsigned int, double>> levers;
     double                                       last_dt = 0;
+    // What one chunk of contacts adds, in the order of a serial loop:
+    // nodal forces, removed forces and levers (as above), and its keys.
+    struct NodalAdd
+    {
+      unsigned int node;
+      double       gx, gy;
+    };
+    struct ContactChunk
+    {
+      std::vector<NodalAdd>                                       adds;
+      std::vector<std::pair<unsigned int, std::array<double, 2>>> removed;
+      std::vector<std::pair<unsigned int, double>>                levers;
+      unsigned int active_pairs = 0;
+      std::size_t  k0 = 0, k1 = 0;
+    };
+    std::vector<ContactChunk> contact_chunks;
 
     double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0,
            dissipated_damping   = 0;

@@ -2,6 +2,7 @@
 #define fdem_fe_continuum_forces_h
 
 #include <fdem/core/force_contributor.h>
+#include <fdem/core/parallel.h>
 
 #include <array>
 #include <string>
@@ -69,6 +70,13 @@ namespace fdem
       // Quadrilaterals: dN_a/dX, dN_a/dY for every point and node.
       std::vector<double> grad;
       std::vector<double> JxW; // n_cells * n_q
+      // Cells that share nodes (or have several points) write their nodal
+      // forces into buffer_x, buffer_y (one slot per cell, point and node)
+      // and a gather per node adds them; nodes are numbered from first_node.
+      bool                    buffered   = false;
+      unsigned int            first_node = 0;
+      parallel::NodeIncidence incidence;
+      std::vector<double>     buffer_x, buffer_y;
       unsigned int
       n_cells() const
       {
