@@ -3,10 +3,15 @@
 //   fdem --print-parameters     list every entry with its unit and help
 //   fdem --describe-parameters  the same with the allowed values of each
 //   fdem --threads N scene.prm  use N threads (default 1, or FDEM_THREADS)
+//   fdem --overwrite scene.prm  write into the output folder of an earlier
+//                               run (otherwise refused)
+// Exit codes: 0 done, 1 bad input (or output folder in use), 2 other
+// failure, 3 stopped by a blow-up check (see doc/robustness.md).
 #include <fdem/core/simulation.h>
 #include <fdem/scene/parameters.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -16,7 +21,7 @@ namespace
   void
   usage()
   {
-    std::cerr << "usage: fdem [--threads N] scene.prm\n"
+    std::cerr << "usage: fdem [--threads N] [--overwrite] scene.prm\n"
                  "       fdem --print-parameters | --describe-parameters\n";
   }
 
@@ -55,7 +60,7 @@ main(int argc, char **argv)
   if (const char *env = std::getenv("FDEM_THREADS"))
     threads = std::max(1, std::atoi(env));
   std::string scene;
-  bool        print = false, describe = false;
+  bool        print = false, describe = false, overwrite = false;
   for (int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
@@ -63,6 +68,8 @@ main(int argc, char **argv)
         print = true;
       else if (a == "--describe-parameters")
         print = describe = true;
+      else if (a == "--overwrite")
+        overwrite = true;
       else if (a == "--threads" && i + 1 < argc)
         threads = std::max(1, std::atoi(argv[++i]));
       else if (a == "--help" || a == "-h")
@@ -92,7 +99,19 @@ main(int argc, char **argv)
     }
   try
     {
-      const auto       prm = fdem::Parameters::from_file(scene);
+      auto prm             = fdem::Parameters::from_file(scene);
+      prm.output.overwrite = prm.output.overwrite || overwrite;
+      // The files of an earlier run are kept unless asked otherwise.
+      const std::filesystem::path dir =
+        std::filesystem::path(prm.scene.output_directory) / prm.scene.name;
+      std::error_code ec;
+      if (!prm.output.overwrite && std::filesystem::is_directory(dir, ec) &&
+          !std::filesystem::is_empty(dir, ec))
+        throw fdem::InputError(dir.string() +
+                               "/ holds the output of an earlier run: move it "
+                               "away, or run with --overwrite (or set "
+                               "'Output/Overwrite = true' in " +
+                               scene + ")");
       fdem::Simulation sim(prm);
       sim.initialize();
       std::cout << "fdem: scene '" << prm.scene.name << "': " << sim.n_bodies()
@@ -113,6 +132,12 @@ main(int argc, char **argv)
                    "also cracks.pvd, fragments.csv)\n";
       if (!prm.output.test_output.empty())
         write_test_output(prm.output.test_output, sim, r);
+    }
+  catch (const fdem::RunError &e)
+    {
+      std::cerr << "fdem: run stopped: " << e.what() << "\n"
+                << "fdem: the output written before this point is kept\n";
+      return 3;
     }
   catch (const fdem::InputError &e)
     {

@@ -5,4 +5,5 @@ cd "$(dirname "$0")/.."
 bash tools/build.sh
 scene=${1:-prm/planar_slide.prm}
 [ -f "$scene" ] || scene=prm/column_under_gravity.prm
-./build/fdem "$scene"
+# The main job is rerun as a whole: its earlier output is replaced.
+./build/fdem --overwrite "$scene"

@@ -33,6 +33,134 @@
 
 namespace fdem
 {
+  namespace
+  {
+    // Bodies meet only along lines (joints, shared boundaries): cells of two
+    // bodies whose interiors intersect at the start are a mesh or scene
+    // error (a block placed into another). Cells are binned on a grid of
+    // their mean size and the pairs of a bin tested with the separating
+    // axis theorem; a separation of up to a millionth of the cell size
+    // counts as touching, so that cells sharing an edge pass.
+    void
+    check_initial_overlap(const std::vector<std::unique_ptr<Body>> &bodies,
+                          const NodalState                         &s,
+                          const std::string                        &file)
+    {
+      if (bodies.size() < 2)
+        return;
+      struct Cell
+      {
+        unsigned int                       body, index;
+        std::vector<std::array<double, 2>> p; // counter-clockwise
+        double                             box[4];
+      };
+      std::vector<Cell> cells;
+      double            mean_size = 0;
+      for (const auto &b : bodies)
+        for (unsigned int c = 0; c < b->cell_nodes.size(); ++c)
+          {
+            Cell   cell{b->index, c, {}, {1e300, -1e300, 1e300, -1e300}};
+            double cx = 0, cy = 0;
+            for (const unsigned int k : b->cell_nodes[c])
+              {
+                const unsigned int g = b->first_node + k;
+                cell.p.push_back({{s.X[g], s.Y[g]}});
+                cx += s.X[g] / b->cell_nodes[c].size();
+                cy += s.Y[g] / b->cell_nodes[c].size();
+              }
+            std::sort(cell.p.begin(), cell.p.end(), [&](auto &a, auto &q) {
+              return std::atan2(a[1] - cy, a[0] - cx) <
+                     std::atan2(q[1] - cy, q[0] - cx);
+            });
+            for (const auto &q : cell.p)
+              {
+                cell.box[0] = std::min(cell.box[0], q[0]);
+                cell.box[1] = std::max(cell.box[1], q[0]);
+                cell.box[2] = std::min(cell.box[2], q[1]);
+                cell.box[3] = std::max(cell.box[3], q[1]);
+              }
+            mean_size +=
+              std::max(cell.box[1] - cell.box[0], cell.box[3] - cell.box[2]);
+            cells.push_back(std::move(cell));
+          }
+      if (cells.empty())
+        return;
+      mean_size /= cells.size();
+      const double tol = 1e-6 * mean_size;
+
+      // Separated if the projections on one edge normal of either cell
+      // overlap by no more than tol.
+      auto separated_on = [tol](const Cell &a, const Cell &b) {
+        const auto n = a.p.size();
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const auto  &p = a.p[i], &q = a.p[(i + 1) % n];
+            const double nx = q[1] - p[1], ny = p[0] - q[0];
+            const double len = std::hypot(nx, ny);
+            if (len == 0)
+              continue;
+            double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+            for (const auto &v : a.p)
+              {
+                const double d = (v[0] * nx + v[1] * ny) / len;
+                amin           = std::min(amin, d);
+                amax           = std::max(amax, d);
+              }
+            for (const auto &v : b.p)
+              {
+                const double d = (v[0] * nx + v[1] * ny) / len;
+                bmin           = std::min(bmin, d);
+                bmax           = std::max(bmax, d);
+              }
+            if (std::min(amax, bmax) - std::max(amin, bmin) <= tol)
+              return true;
+          }
+        return false;
+      };
+
+      std::map<std::pair<long, long>, std::vector<unsigned int>> bins;
+      for (unsigned int c = 0; c < cells.size(); ++c)
+        {
+          const auto &b  = cells[c].box;
+          const long  i0 = std::floor(b[0] / mean_size),
+                     i1  = std::floor(b[1] / mean_size);
+          const long j0  = std::floor(b[2] / mean_size),
+                     j1  = std::floor(b[3] / mean_size);
+          for (long i = i0; i <= i1; ++i)
+            for (long j = j0; j <= j1; ++j)
+              {
+                auto &bin = bins[{i, j}];
+                for (const unsigned int o : bin)
+                  {
+                    const Cell &a = cells[o], &q = cells[c];
+                    if (a.body == q.body || a.box[1] < q.box[0] ||
+                        q.box[1] < a.box[0] || a.box[3] < q.box[2] ||
+                        q.box[3] < a.box[2] || separated_on(a, q) ||
+                        separated_on(q, a))
+                      continue;
+                    char where[64];
+                    std::snprintf(where,
+                                  sizeof(where),
+                                  "(%.6g, %.6g)",
+                                  0.5 * (q.box[0] + q.box[1]),
+                                  0.5 * (q.box[2] + q.box[3]));
+                    throw InputError(
+                      file + ": bodies '" + bodies[a.body]->parameters.name +
+                      "' and '" + bodies[q.body]->parameters.name +
+                      "' overlap at the start: cell " +
+                      std::to_string(a.index) + " of '" +
+                      bodies[a.body]->parameters.name + "' and cell " +
+                      std::to_string(q.index) + " of '" +
+                      bodies[q.body]->parameters.name + "' near " + where +
+                      "; bodies may touch along lines but not overlap "
+                      "(check the mesh or the placement of the bodies)");
+                  }
+                bin.push_back(c);
+              }
+        }
+    }
+  } // namespace
+
   struct Simulation::Impl
   {
     Parameters                         prm;
@@ -49,10 +177,13 @@ namespace fdem
     CentralDifference                  integrator;
     std::vector<unsigned int>          probe_nodes;
 
-    double              dt           = 0;
-    double              dt_stable    = 0;
-    double              energy0      = 0;
-    double              energy_scale = 0;
+    double dt           = 0;
+    double dt_stable    = 0;
+    double energy0      = 0;
+    double energy_scale = 0;
+    // Below this energy the balance error is round-off: the strain energy
+    // of the scene at a uniform strain of about 1e-6, 1e-12 sum E A [J/m].
+    double              energy_floor = 0;
     std::vector<double> x_start, y_start;
     bool                initialized = false;
 
@@ -117,6 +248,11 @@ namespace fdem
           s.Y[g] = s.y[g] = v[1];
           s.body[g]       = b->index;
         }
+    check_initial_overlap(bodies, s, prm.file);
+    for (const auto &b : bodies)
+      for (const auto &cell : b->triangulation.active_cell_iterators())
+        energy_floor +=
+          1e-12 * b->parameters.material.youngs_modulus * cell->measure();
     for (const auto &b : bodies)
       {
         continuum.add_body(*b, s.mass);
@@ -683,6 +819,107 @@ namespace fdem
     return m.energy_scale > 0 ? std::abs(E - m.energy0) / m.energy_scale : 0.;
   }
 
+  void
+  Simulation::check_health()
+  {
+    auto       &m  = *impl;
+    const auto &s  = m.s;
+    const auto &tp = m.prm.time;
+    char        when[96];
+    std::snprintf(when,
+                  sizeof(when),
+                  "at t = %.9g s (step %lu, time step %.6g s)",
+                  s.time,
+                  s.step,
+                  m.dt);
+    auto where = [&](const double x, const double y) {
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), "(%.6g, %.6g)", x, y);
+      return std::string(buf);
+    };
+    auto body_name = [&](const unsigned int b) {
+      return b < m.bodies.size() ?
+               "body '" + m.bodies[b]->parameters.name + "'" :
+               std::string("rigid wall ") + std::to_string(b - m.bodies.size());
+    };
+
+    // An inverted element comes first: it is the cause of the NaN that
+    // its forces give in the same step.
+    unsigned int blk = 0, cell = 0;
+    const double J = m.continuum.min_jacobian(s, blk, cell);
+    if (m.continuum.n_cells() > 0 && J <= 0)
+      {
+        const auto &block = m.continuum.blocks()[blk];
+        double      cx = 0, cy = 0;
+        const auto  npc = block.nodes_per_cell;
+        for (unsigned int i = 0; i < npc; ++i)
+          {
+            cx += s.x[block.nodes[cell * npc + i]] / npc;
+            cy += s.y[block.nodes[cell * npc + i]] / npc;
+          }
+        throw RunError("element " + std::to_string(cell) + " of " +
+                       body_name(block.body) +
+                       " inverted (det F = " + std::to_string(J) + ") at " +
+                       where(cx, cy) + " " + when +
+                       ". Likely cause: a prescribed motion or a load that "
+                       "crushes the element, or a time step too large for "
+                       "the stiffness (lower 'Time/Time step' or "
+                       "'Time/Safety factor').");
+      }
+
+    for (unsigned int i = 0; i < s.n_nodes(); ++i)
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) ||
+          !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
+          !std::isfinite(s.fx[i]) || !std::isfinite(s.fy[i]))
+        {
+          const char *what =
+            !std::isfinite(s.fx[i]) || !std::isfinite(s.fy[i]) ? "force" :
+            !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ? "velocity" :
+                                                                 "position";
+          throw RunError(std::string("NaN or Inf in the ") + what +
+                         " of node " + std::to_string(i) + " of " +
+                         body_name(s.body[i]) + " (reference position " +
+                         where(s.X[i], s.Y[i]) + ") " + when +
+                         ". Likely cause: a boundary or seismic expression "
+                         "that is not finite (e.g. a division by zero), or "
+                         "an instability (time step too large, penalty too "
+                         "stiff).");
+        }
+
+    if (tp.overlap_limit > 0)
+      {
+        const auto o = m.contact.largest_overlap();
+        m.contact.reset_largest_overlap();
+        if (o.a > tp.overlap_limit)
+          throw RunError("contact overlap " + std::to_string(o.a) +
+                         " (over the limit 'Time/Overlap limit' = " +
+                         std::to_string(tp.overlap_limit) + ") between " +
+                         body_name(o.owner) + " and " + body_name(o.other) +
+                         " at " + where(o.x, o.y) + " " + when +
+                         ". Likely cause: a contact penalty too soft for the "
+                         "load, or bodies driven into each other by a "
+                         "prescribed motion (raise 'Contact/Penalty factor').");
+      }
+
+    if (tp.energy_tolerance > 0)
+      {
+        // The check leaves the scale of the balance as the output sees it.
+        const double scale = m.energy_scale;
+        const double err   = energy_balance_error();
+        const bool   above = m.energy_scale > m.energy_floor;
+        m.energy_scale     = scale;
+        if (above && !(err <= tp.energy_tolerance))
+          throw RunError("energy balance error " + std::to_string(err) +
+                         " over the tolerance 'Time/Energy tolerance' = " +
+                         std::to_string(tp.energy_tolerance) + " " + when +
+                         ": the total energy grows beyond the work put in. "
+                         "Likely cause: a time step too large for the "
+                         "penalties (contact, cohesive) or the elements "
+                         "(lower 'Time/Safety factor'), or a penalty too "
+                         "stiff.");
+      }
+  }
+
   RunSummary
   Simulation::run()
   {
@@ -821,6 +1058,12 @@ namespace fdem
                              t_next >= t_end - eps;
         m.integrator.step(s, m.dt, csv_due);
         ++n;
+        const bool vtu_due =
+          op.write_vtu && (s.time >= next_vtu - eps || s.time >= t_end - eps);
+        // The checks run before any output, so that the files hold only
+        // states that passed them.
+        if (csv_due || vtu_due || n % m.prm.time.check_interval == 0)
+          check_health();
         if (csv_due)
           {
             write_energy();
@@ -829,7 +1072,7 @@ namespace fdem
             while (next_csv <= s.time + eps)
               next_csv += op.csv_interval > 0 ? op.csv_interval : m.dt;
           }
-        if (op.write_vtu && (s.time >= next_vtu - eps || s.time >= t_end - eps))
+        if (vtu_due)
           {
             write_snapshot();
             while (next_vtu <= s.time + eps)

@@ -554,6 +554,14 @@ namespace fdem
         const double a     = Nn / (law.penalty * tri_length[ci]);
         double       scale = 1;
         pd.h.a_max         = std::max(a, old.a_max);
+        if (a > largest_overlap_.a)
+          {
+            largest_overlap_.a     = a;
+            largest_overlap_.owner = tc.owner;
+            largest_overlap_.other = other;
+            largest_overlap_.x     = (X[0][0] + X[1][0] + X[2][0]) / 3;
+            largest_overlap_.y     = (X[0][1] + X[1][1] + X[2][1]) / 3;
+          }
         if (a < old.a_max && law.exponent != 1)
           scale = std::pow(a / old.a_max, law.exponent - 1);
         const double normal = scale * Nn;

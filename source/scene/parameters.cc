@@ -213,6 +213,25 @@ namespace fdem
                       "1000000000",
                       Integer(1),
                       "The run stops after this many steps [-].");
+    prm.declare_entry("Check interval",
+                      "100",
+                      Integer(1),
+                      "Steps between the blow-up checks of the run (NaN or "
+                      "Inf in the state, inverted elements, energy growth, "
+                      "deep contact overlap); they also run before every "
+                      "output [-].");
+    prm.declare_entry("Energy tolerance",
+                      "0.5",
+                      Double(0),
+                      "The run stops if the energy balance error (kinetic + "
+                      "stored + dissipated - work, relative to the largest "
+                      "energy seen) exceeds this; 0 turns the check off [-].");
+    prm.declare_entry("Overlap limit",
+                      "0.5",
+                      Double(0),
+                      "The run stops if a contact's normalised overlap (mean "
+                      "penetration over the contact edge length) exceeds "
+                      "this; 0 turns the check off [-].");
     prm.leave_subsection();
   }
 
@@ -220,10 +239,13 @@ namespace fdem
   TimeParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Time");
-    end_time      = prm.get_double("End time");
-    time_step     = prm.get_double("Time step");
-    safety_factor = prm.get_double("Safety factor");
-    max_steps     = prm.get_integer("Maximum number of steps");
+    end_time         = prm.get_double("End time");
+    time_step        = prm.get_double("Time step");
+    safety_factor    = prm.get_double("Safety factor");
+    max_steps        = prm.get_integer("Maximum number of steps");
+    check_interval   = prm.get_integer("Check interval");
+    energy_tolerance = prm.get_double("Energy tolerance");
+    overlap_limit    = prm.get_double("Overlap limit");
     prm.leave_subsection();
   }
 
@@ -644,6 +666,12 @@ namespace fdem
                       "true",
                       Bool(),
                       "Print a progress line (simulated time, steps/s, ETA).");
+    prm.declare_entry("Overwrite",
+                      "false",
+                      Bool(),
+                      "Write into <Output directory>/<Name>/ even if it "
+                      "holds files of an earlier run; if false, such a run "
+                      "refuses to start (fdem --overwrite sets this).");
     prm.declare_entry("Test output",
                       "",
                       dealii::Patterns::Anything(),
@@ -661,6 +689,7 @@ namespace fdem
     vtu_interval = prm.get_double("VTU interval");
     csv_interval = prm.get_double("CSV interval");
     progress     = prm.get_bool("Progress");
+    overwrite    = prm.get_bool("Overwrite");
     test_output  = prm.get("Test output");
     prm.leave_subsection();
   }

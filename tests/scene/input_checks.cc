@@ -90,6 +90,34 @@ main(int argc, char **argv)
     "$Elements\n3\n1 2 2 1 1 1 2 3\n2 2 2 1 1 1 4 3\n"
     "3 2 2 1 1 2 5 3\n$EndElements\n");
   fdem_test::write_text("empty.msh", "");
+  fdem_test::write_text("corrupt.msh",
+                        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n"
+                        "1 0 0 0\n2 1 0\n");
+  // A block placed half into the rock, and one that only touches it
+  // along the rock's right edge (which is allowed).
+  const std::string block_geo =
+    "Point(5) = {X, 0.5, 0}; Point(6) = {X + 1, 0.5, 0};\n"
+    "Point(7) = {X + 1, 1.5, 0}; Point(8) = {X, 1.5, 0};\n"
+    "Line(5) = {5, 6}; Line(6) = {6, 7}; Line(7) = {7, 8};\n"
+    "Line(8) = {8, 5}; Curve Loop(2) = {5, 6, 7, 8};\n"
+    "Plane Surface(2) = {2}; Physical Surface(\"block\") = {2};\n";
+  fdem_test::write_text("overlap.geo",
+                        fdem_test::rectangle_geo(3, 2, 3, 2) + "X = 2.5;\n" +
+                          block_geo);
+  fdem_test::write_text("touch.geo",
+                        fdem_test::rectangle_geo(3, 2, 3, 2) + "X = 3;\n" +
+                          block_geo);
+  const std::string two_bodies =
+    "subsection Bodies\n set Names = rock, block\nend\n"
+    "subsection Body rock\n set Density = 2500\nend\n"
+    "subsection Body block\n set Density = 2500\nend\n"
+    "subsection Initial state\n set Static solve = false\nend\n";
+  // An AT2 record whose header promises more points than it holds.
+  fdem_test::write_text("short.AT2",
+                        "PEER STRONG MOTION DATABASE RECORD\nTEST\n"
+                        "ACCELERATION TIME HISTORY IN UNITS OF G\n"
+                        "NPTS=  8, DT= .01000 SEC\n"
+                        "  .1E-02  .2E-02  .3E-02  .4E-02  .5E-02\n");
 
   const std::vector<std::pair<std::string, std::string>> cases = {
     {"unknown entry",
@@ -129,6 +157,28 @@ main(int argc, char **argv)
                        "subsection Boundary left\n set Type = velocity\n"
                        " set Velocity x = sin(\nend\n")},
     {"inverted element", scene("inverted.msh")},
+    {"corrupt mesh", scene("corrupt.msh")},
+    {"Poisson ratio above 0.5",
+     scene("rect.geo",
+           good_body +
+             "subsection Body rock\n set Poisson ratio = 0.7\nend\n")},
+    {"zero Young modulus",
+     scene("rect.geo",
+           good_body + "subsection Body rock\n set Young modulus = 0\nend\n")},
+    {"wrong type of a boolean",
+     scene("rect.geo",
+           good_body + "subsection Output\n set Write VTU = maybe\nend\n")},
+    {"unknown subsection",
+     scene("rect.geo",
+           good_body + "subsection Bodys\n set Names = rock\nend\n")},
+    {"overlapping bodies", scene("overlap.geo", two_bodies)},
+    {"AT2 record with a wrong NPTS",
+     scene("rect.geo",
+           good_body + "subsection Boundaries\n set Names = bottom\nend\n"
+                       "subsection Boundary bottom\n set Type = velocity\n"
+                       " subsection Ground motion x\n  set Type = AT2\n"
+                       "  set File = short.AT2\n  set Quantity = acceleration\n"
+                       " end\nend\n")},
     {"time step above the stable limit",
      scene("rect.geo",
            good_body + "subsection Time\n set Time step = 0.01\nend\n")},
@@ -143,6 +193,9 @@ main(int argc, char **argv)
           msg.substr(0, p + 28) + "<limit>" + msg.substr(msg.find(" s (", p));
       log.line(what + ":\n  " + msg);
     }
+
+  // Bodies that only touch along a line are accepted.
+  log.line("touching bodies:\n  " + error_of(scene("touch.geo", two_bodies)));
 
   // The executable: non-zero exit, no output folder.
   fdem_test::write_text("broken.prm", cases[1].second);

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,16 @@ namespace fdem
   class CohesiveInterfaces;
   class Fragments;
   class PotentialContactForce;
+
+  // A run stopped by a blow-up check (NaN or Inf in the state, an inverted
+  // element, energy growth beyond the work put in, a contact overlap deeper
+  // than the limit): the message says what, where, when and the likely
+  // cause. The output written before the check is kept; fdem exits with 3.
+  class RunError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
 
   // What a run reports at its end.
   struct RunSummary
@@ -50,6 +61,11 @@ namespace fdem
     // Runs to the end time with output; returns the summary.
     RunSummary
     run();
+
+    // The blow-up checks of the run loop, on the current state: throws
+    // RunError with what, where, when and the likely cause.
+    void
+    check_health();
 
     // Advances n steps without output (for tests and tools).
     void

@@ -105,6 +105,28 @@ namespace fdem
     {
       return sum_normal;
     }
+    // The largest normalised overlap a = N / (p L) since the last reset
+    // (a = 3 d / h for a flat penetration d into triangles of altitude h:
+    // a = 1 is a contactor edge at the target's centroid), the owners
+    // (bodies, or walls) of the contact and the centre of its contactor
+    // triangle; a = 0 without contact. Kept as a running maximum so that a
+    // check every few steps sees the deepest overlap in between.
+    struct Overlap
+    {
+      double       a     = 0;
+      unsigned int owner = 0, other = 0;
+      double       x = 0, y = 0;
+    };
+    const Overlap &
+    largest_overlap() const
+    {
+      return largest_overlap_;
+    }
+    void
+    reset_largest_overlap()
+    {
+      largest_overlap_ = Overlap();
+    }
     // Wall time spent in add_forces, and in it in the broad phase [s].
     double
     seconds() const
@@ -244,6 +266,7 @@ namespace fdem
     double       seconds_total  = 0;
     double       seconds_search = 0;
     double       sum_normal     = 0;
+    Overlap      largest_overlap_;
   };
 } // namespace fdem
 

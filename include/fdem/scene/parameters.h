@@ -46,6 +46,10 @@ namespace fdem
     double        time_step;
     double        safety_factor;
     unsigned long max_steps;
+    // Blow-up checks of the run loop (see doc/robustness.md).
+    unsigned int check_interval;
+    double       energy_tolerance;
+    double       overlap_limit;
     static void
     declare(dealii::ParameterHandler &prm);
     void
@@ -213,6 +217,7 @@ namespace fdem
     double      vtu_interval;
     double      csv_interval;
     bool        progress;
+    bool        overwrite;
     std::string test_output;
     static void
     declare(dealii::ParameterHandler &prm);
