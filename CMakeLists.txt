@@ -18,6 +18,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FDEM_NATIVE "Compile for the host processor (-march=native)" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on libfdem, the executable
+# and the tests; meant for a Debug build in its own folder, see
+# tools/run_sanitizers.sh and doc/robustness.md.
+option(FDEM_SANITIZE "Build with ASan and UBSan (use with CMAKE_BUILD_TYPE=Debug)" OFF)
 
 file(GLOB_RECURSE FDEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*/*.cc)
@@ -31,6 +35,11 @@ endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # The per-step kernels gain from -O3 over deal.II's -O2.
   target_compile_options(fdem PUBLIC -O3)
+endif()
+if(FDEM_SANITIZE)
+  target_compile_options(fdem PUBLIC -fsanitize=address,undefined
+                                     -fno-omit-frame-pointer)
+  target_link_options(fdem PUBLIC -fsanitize=address,undefined)
 endif()
 
 add_executable(fdem_exe ${CMAKE_SOURCE_DIR}/source/main.cc)
