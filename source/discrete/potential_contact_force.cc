@@ -482,6 +482,7 @@ namespace fdem
         c.levers.clear();
         c.active_pairs = 0;
         c.k0 = c.k1 = 0;
+        c.overlap      = Overlap();
       }
     const auto contacts = [&](const std::size_t k0, const std::size_t k1) {
       ContactChunk &out = contact_chunks[k0 / parallel::chunk_size];
@@ -575,6 +576,14 @@ namespace fdem
           const double a     = Nn / (law.penalty * tri_length[ci]);
           double       scale = 1;
           pd.h.a_max         = std::max(a, old.a_max);
+          if (a > out.overlap.a)
+            {
+              out.overlap.a     = a;
+              out.overlap.owner = tc.owner;
+              out.overlap.other = other;
+              out.overlap.x     = (X[0][0] + X[1][0] + X[2][0]) / 3;
+              out.overlap.y     = (X[0][1] + X[1][1] + X[2][1]) / 3;
+            }
           if (a < old.a_max && law.exponent != 1)
             scale = std::pow(a / old.a_max, law.exponent - 1);
           const double normal = scale * Nn;
@@ -672,6 +681,8 @@ namespace fdem
     double *fx = s.fx.data(), *fy = s.fy.data();
     for (auto &c : contact_chunks)
       {
+        if (c.overlap.a > largest_overlap_.a)
+          largest_overlap_ = c.overlap;
         for (const auto &a : c.adds)
           {
             fx[a.node] += a.gx;
