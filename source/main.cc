@@ -3,7 +3,12 @@
 //   fdem --print-parameters     list every entry with its unit and help
 //   fdem --describe-parameters  the same with the allowed values of each
 //   fdem --threads N scene.prm  use N threads (default 1, or FDEM_THREADS)
+//   fdem --method M scene.prm   M = fdem (the default) or a classical method
+//                               of the scene's planar slide: lem,
+//                               pseudo-static, newmark
+#include <fdem/analysis/planar_block.h>
 #include <fdem/core/simulation.h>
+#include <fdem/scene/classical_methods.h>
 #include <fdem/scene/parameters.h>
 
 #include <cstdlib>
@@ -16,7 +21,8 @@ namespace
   void
   usage()
   {
-    std::cerr << "usage: fdem [--threads N] scene.prm\n"
+    std::cerr << "usage: fdem [--threads N] "
+                 "[--method fdem|lem|pseudo-static|newmark] scene.prm\n"
                  "       fdem --print-parameters | --describe-parameters\n";
   }
 
@@ -54,7 +60,7 @@ main(int argc, char **argv)
   unsigned int threads = 1;
   if (const char *env = std::getenv("FDEM_THREADS"))
     threads = std::max(1, std::atoi(env));
-  std::string scene;
+  std::string scene, method = "fdem";
   bool        print = false, describe = false;
   for (int i = 1; i < argc; ++i)
     {
@@ -65,6 +71,8 @@ main(int argc, char **argv)
         print = describe = true;
       else if (a == "--threads" && i + 1 < argc)
         threads = std::max(1, std::atoi(argv[++i]));
+      else if (a == "--method" && i + 1 < argc)
+        method = argv[++i];
       else if (a == "--help" || a == "-h")
         {
           usage();
@@ -92,7 +100,30 @@ main(int argc, char **argv)
     }
   try
     {
-      const auto       prm = fdem::Parameters::from_file(scene);
+      const auto prm = fdem::Parameters::from_file(scene);
+      if (method != "fdem")
+        {
+          const fdem::ClassicalMethods classical(prm);
+          // The block of the mesh must be the block the methods assume.
+          if (const auto *b = prm.find_body(prm.classical.block))
+            {
+              fdem::Simulation   mesh(prm);
+              const unsigned int i    = mesh.body_index(b->name);
+              const double       area = mesh.body_mass(i) / b->material.density;
+              const double       expected =
+                fdem::analysis::planar_block(classical.geometry()).area;
+              std::cout << "fdem: block '" << b->name
+                        << "' of the mesh: " << area
+                        << " m^2, limit-equilibrium block " << expected
+                        << " m^2\n";
+              if (std::abs(area - expected) > 0.01 * expected)
+                throw fdem::InputError(
+                  scene + ": the mesh's block area differs from the "
+                          "'Classical methods' geometry by more than 1 %");
+            }
+          classical.run(method, std::cout);
+          return 0;
+        }
       fdem::Simulation sim(prm);
       sim.initialize();
       std::cout << "fdem: scene '" << prm.scene.name << "': " << sim.n_bodies()

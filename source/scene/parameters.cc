@@ -665,6 +665,72 @@ namespace fdem
     prm.leave_subsection();
   }
 
+  void
+  ClassicalMethodsParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Classical methods");
+    prm.declare_entry("Slope height",
+                      "30",
+                      Double(0),
+                      "Height H of the cut for the limit equilibrium, "
+                      "pseudo-static and Newmark analyses [m].");
+    prm.declare_entry("Face angle",
+                      "45",
+                      Double(0, 90),
+                      "Dip of the slope face psi_f [deg].");
+    prm.declare_entry("Joint angle",
+                      "25",
+                      Double(0, 90),
+                      "Dip of the sliding joint psi_p, daylighting at the "
+                      "toe [deg].");
+    prm.declare_entry("Tension crack depth",
+                      "0",
+                      Double(0),
+                      "Depth z of a dry tension crack in the crest [m].");
+    prm.declare_entry("Seismic coefficient",
+                      "0.2",
+                      Double(-10, 10),
+                      "Horizontal seismic coefficient k_h of the "
+                      "pseudo-static analysis, load out of the face [-].");
+    prm.declare_entry("Joint",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "Joint whose friction angles, peak displacement and "
+                      "cohesion the classical methods use; empty: the first "
+                      "joint.");
+    prm.declare_entry("Block",
+                      "block",
+                      dealii::Patterns::Anything(),
+                      "Body of the sliding block: its mesh area must match "
+                      "the limit-equilibrium block within 1 %; empty: no "
+                      "check.");
+    prm.declare_entry("Newmark record",
+                      "input",
+                      dealii::Patterns::Anything(),
+                      "Horizontal acceleration of the Newmark analysis: "
+                      "'input' (the derivative of the x ground motion of the "
+                      "seismic source or of the velocity boundary that has "
+                      "one) or the name of a probe, whose x acceleration is "
+                      "read from the probes.csv of an earlier run of the "
+                      "scene.");
+    prm.leave_subsection();
+  }
+
+  void
+  ClassicalMethodsParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Classical methods");
+    slope_height        = prm.get_double("Slope height");
+    face_angle          = prm.get_double("Face angle");
+    joint_angle         = prm.get_double("Joint angle");
+    tension_crack_depth = prm.get_double("Tension crack depth");
+    seismic_coefficient = prm.get_double("Seismic coefficient");
+    joint               = prm.get("Joint");
+    block               = prm.get("Block");
+    record              = prm.get("Newmark record");
+    prm.leave_subsection();
+  }
+
   namespace
   {
     void
@@ -714,6 +780,7 @@ namespace fdem
       InitialStateParameters::declare(prm);
       OutputParameters::declare(prm);
       ContactParameters::declare(prm, contact);
+      ClassicalMethodsParameters::declare(prm);
     }
 
     // deal.II's messages carry a banner and a stack trace; keep the line
@@ -803,6 +870,7 @@ namespace fdem
         p.probes.parse(prm);
         p.initial_state.parse(prm);
         p.output.parse(prm);
+        p.classical.parse(prm);
         // An acceleration expression is sampled up to the end time.
         for (auto &b : p.boundaries)
           for (auto &g : b.ground_motion)

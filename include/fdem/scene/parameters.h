@@ -220,6 +220,25 @@ namespace fdem
     parse(dealii::ParameterHandler &prm);
   };
 
+  // Subsection 'Classical methods': the planar slide as the limit
+  // equilibrium, pseudo-static and Newmark analyses see it (doc/
+  // classical_methods.md); the joint strength comes from the named joint.
+  struct ClassicalMethodsParameters
+  {
+    double      slope_height;        // H [m]
+    double      face_angle;          // psi_f [deg]
+    double      joint_angle;         // psi_p [deg]
+    double      tension_crack_depth; // z [m]
+    double      seismic_coefficient; // k_h [-]
+    std::string joint;               // empty: the first joint
+    std::string block;               // body whose area is checked
+    std::string record;              // "input" or a probe name
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm);
+  };
+
   // Everything a scene file says.
   struct Parameters
   {
@@ -235,6 +254,7 @@ namespace fdem
     InitialStateParameters          initial_state;
     OutputParameters                output;
     ContactParameters               contact;
+    ClassicalMethodsParameters      classical;
 
     // Reads a scene file; throws InputError naming the file, the entry and
     // what was expected.
