@@ -1,0 +1,99 @@
+// Static check of the planar slide scene prm/planar_slide.prm (Lisjak &
+// Grasselli 2011, sec. 4.1) on a coarse mesh, gravity only: the limit
+// equilibrium critical friction angle of the block is the joint dip, 25 deg.
+// After dynamic relaxation the block stays on a joint of peak (= residual)
+// friction angle 26 deg (slip over 2 s below 5 mm) and slides at 24 deg
+// (slip over 1 s above 5 cm; a rigid block would slide 0.09 m). The block
+// area of the mesh matches the limit-equilibrium block within 1 %.
+#include <fdem/analysis/planar_block.h>
+#include <fdem/core/simulation.h>
+
+#include "../tests.h"
+
+#include <cmath>
+
+namespace
+{
+  std::string
+  scene(const double phi, const double end_time)
+  {
+    const std::string src = FDEM_SOURCE_DIR;
+    return "include " + src + "/prm/planar_slide.prm\n" +
+           "subsection Scene\n set Mesh file = coarse.geo\n"
+           " set Output directory = results\nend\n"
+           "subsection Time\n set End time = " +
+           std::to_string(end_time) +
+           "\nend\n"
+           "subsection Boundary source\n subsection Ground motion x\n"
+           "  set Expression = 0\n end\nend\n"
+           "subsection Joint joint\n set Peak friction angle = " +
+           std::to_string(phi) +
+           "\n set Residual friction angle = " + std::to_string(phi) +
+           "\nend\n"
+           "subsection Initial state\n"
+           " set Maximum relaxation steps = 100000\nend\n"
+           "subsection Output\n set Write VTU = false\n"
+           " set Progress = false\nend\n";
+  }
+
+  double
+  mean_slip(const fdem::Simulation &sim)
+  {
+    for (const auto &p : sim.probes())
+      if (p.first == "joint mean slip")
+        return p.second;
+    return std::nan("");
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  fdem::Session  session(argc, argv);
+  fdem_test::Log log;
+  fdem_test::write_text("coarse.geo",
+                        "h_block = 3; h_near = 5; h_far = 12;\nInclude \"" +
+                          std::string(FDEM_SOURCE_DIR) +
+                          "/prm/planar_slide.geo\";\n");
+
+  fdem::analysis::PlanarSlopeGeometry geometry;
+  geometry.height          = 30;
+  geometry.face_angle_deg  = 45;
+  geometry.joint_angle_deg = 25;
+  geometry.unit_weight     = 2700 * 9.81;
+  const double phi_c = fdem::analysis::critical_friction_angle_deg(geometry, 0);
+  log.check_absolute("limit-equilibrium critical friction angle [deg]",
+                     phi_c,
+                     25,
+                     1e-6);
+
+  for (const double phi : {phi_c + 1, phi_c - 1})
+    {
+      const bool       stays = phi > phi_c;
+      const double     T     = stays ? 2 : 1;
+      fdem::Simulation sim(fdem::Parameters::from_string(scene(phi, T), "."));
+      sim.initialize();
+      if (stays)
+        {
+          const unsigned int b = sim.body_index("block");
+          log.check_relative("block area of the mesh [m^2]",
+                             sim.body_mass(b) / 2700,
+                             fdem::analysis::planar_block(geometry).area,
+                             0.01);
+        }
+      const double u0 = mean_slip(sim);
+      sim.advance(std::lround(T / sim.time_step()));
+      const double      du   = mean_slip(sim) - u0;
+      const std::string what = "phi_p = phi_r = " + fdem_test::Log::round(phi) +
+                               " deg: joint slip over " +
+                               fdem_test::Log::round(T) + " s [m]";
+      if (stays)
+        log.check_below(what, du, 5e-3);
+      else
+        log.check_true(what + " above 5 cm", du > 0.05);
+      log.check_below("phi = " + fdem_test::Log::round(phi) +
+                        " deg: energy balance error",
+                      sim.energy_balance_error(),
+                      0.01);
+    }
+}
