@@ -7,7 +7,12 @@
 //                               run (otherwise refused)
 // Exit codes: 0 done, 1 bad input (or output folder in use), 2 other
 // failure, 3 stopped by a blow-up check (see doc/robustness.md).
+//   fdem --method M scene.prm   M = fdem (the default) or a classical method
+//                               of the scene's planar slide: lem,
+//                               pseudo-static, newmark
+#include <fdem/analysis/planar_block.h>
 #include <fdem/core/simulation.h>
+#include <fdem/scene/classical_methods.h>
 #include <fdem/scene/parameters.h>
 
 #include <cstdlib>
@@ -21,7 +26,8 @@ namespace
   void
   usage()
   {
-    std::cerr << "usage: fdem [--threads N] [--overwrite] scene.prm\n"
+    std::cerr << "usage: fdem [--threads N] [--overwrite] "
+                 "[--method fdem|lem|pseudo-static|newmark] scene.prm\n"
                  "       fdem --print-parameters | --describe-parameters\n";
   }
 
@@ -59,7 +65,7 @@ main(int argc, char **argv)
   unsigned int threads = 1;
   if (const char *env = std::getenv("FDEM_THREADS"))
     threads = std::max(1, std::atoi(env));
-  std::string scene;
+  std::string scene, method = "fdem";
   bool        print = false, describe = false, overwrite = false;
   for (int i = 1; i < argc; ++i)
     {
@@ -72,6 +78,8 @@ main(int argc, char **argv)
         overwrite = true;
       else if (a == "--threads" && i + 1 < argc)
         threads = std::max(1, std::atoi(argv[++i]));
+      else if (a == "--method" && i + 1 < argc)
+        method = argv[++i];
       else if (a == "--help" || a == "-h")
         {
           usage();
@@ -99,7 +107,30 @@ main(int argc, char **argv)
     }
   try
     {
-      auto prm             = fdem::Parameters::from_file(scene);
+      auto prm = fdem::Parameters::from_file(scene);
+      if (method != "fdem")
+        {
+          const fdem::ClassicalMethods classical(prm);
+          // The block of the mesh must be the block the methods assume.
+          if (const auto *b = prm.find_body(prm.classical.block))
+            {
+              fdem::Simulation   mesh(prm);
+              const unsigned int i    = mesh.body_index(b->name);
+              const double       area = mesh.body_mass(i) / b->material.density;
+              const double       expected =
+                fdem::analysis::planar_block(classical.geometry()).area;
+              std::cout << "fdem: block '" << b->name
+                        << "' of the mesh: " << area
+                        << " m^2, limit-equilibrium block " << expected
+                        << " m^2\n";
+              if (std::abs(area - expected) > 0.01 * expected)
+                throw fdem::InputError(
+                  scene + ": the mesh's block area differs from the "
+                          "'Classical methods' geometry by more than 1 %");
+            }
+          classical.run(method, std::cout);
+          return 0;
+        }
       prm.output.overwrite = prm.output.overwrite || overwrite;
       // The files of an earlier run are kept unless asked otherwise.
       const std::filesystem::path dir =
