@@ -482,7 +482,7 @@ namespace fdem
         c.levers.clear();
         c.active_pairs = 0;
         c.k0 = c.k1 = 0;
-        c.overlap      = Overlap();
+        c.overlap   = Overlap();
       }
     const auto contacts = [&](const std::size_t k0, const std::size_t k1) {
       ContactChunk &out = contact_chunks[k0 / parallel::chunk_size];

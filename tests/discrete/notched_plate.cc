@@ -100,7 +100,8 @@ main(int argc, char **argv)
   log.check_true("the plate broke into 2 fragments",
                  sim.fragments().n_fragments() == 2);
   log.check_below("farthest crack from the notch [m]", far, 0.02);
-  log.check_below("largest energy balance error over the run / input work of the run",
-                  worst_error,
-                  0.01);
+  log.check_below(
+    "largest energy balance error over the run / input work of the run",
+    worst_error,
+    0.01);
 }
