@@ -54,7 +54,7 @@ deal_ii_setup_target(fdem_bench)
 # The yardstick (a byte-identical copy of shared/bench/roofline_probe.cc),
 # built with the same flags as libfdem.
 add_executable(roofline_probe EXCLUDE_FROM_ALL
-  ${CMAKE_SOURCE_DIR}/bench/roofline_probe.cc)
+  ${CMAKE_SOURCE_DIR}/bench/roofline/roofline_probe.cc)
 deal_ii_setup_target(roofline_probe)
 if(FDEM_NATIVE)
   target_compile_options(roofline_probe PRIVATE -march=native)

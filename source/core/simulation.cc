@@ -35,6 +35,28 @@ namespace fdem
 {
   namespace
   {
+    // The cell of a body whose reference centre is nearest to (X, Y).
+    unsigned int
+    nearest_cell(const Body &body, const double X, const double Y)
+    {
+      unsigned int best = 0;
+      double       d2   = std::numeric_limits<double>::max();
+      for (const auto &cell : body.triangulation.active_cell_iterators())
+        {
+          const double d =
+            cell->center().distance_square(dealii::Point<2>(X, Y));
+          if (d < d2)
+            {
+              d2   = d;
+              best = cell->active_cell_index();
+            }
+        }
+      return best;
+    }
+  } // namespace
+
+  namespace
+  {
     // Bodies meet only along lines (joints, shared boundaries): cells of two
     // bodies whose interiors intersect at the start are a mesh or scene
     // error (a block placed into another). Cells are binned on a grid of
@@ -1278,20 +1300,8 @@ namespace fdem
                           const double       Y,
                           const unsigned int b) const
   {
-    const auto  &body   = *impl->bodies.at(b);
-    const auto   stress = impl->continuum.cell_stress(impl->s, b);
-    unsigned int best   = 0;
-    double       d2     = std::numeric_limits<double>::max();
-    for (const auto &cell : body.triangulation.active_cell_iterators())
-      {
-        const double d = cell->center().distance_square(dealii::Point<2>(X, Y));
-        if (d < d2)
-          {
-            d2   = d;
-            best = cell->active_cell_index();
-          }
-      }
-    return stress[best];
+    return impl->continuum.cell_stress(
+      impl->s, b)[nearest_cell(*impl->bodies.at(b), X, Y)];
   }
 
   std::vector<unsigned int>
@@ -1299,18 +1309,8 @@ namespace fdem
                               const double       Y,
                               const unsigned int b) const
   {
-    const auto  &body = *impl->bodies.at(b);
-    unsigned int best = 0;
-    double       d2   = std::numeric_limits<double>::max();
-    for (const auto &cell : body.triangulation.active_cell_iterators())
-      {
-        const double d = cell->center().distance_square(dealii::Point<2>(X, Y));
-        if (d < d2)
-          {
-            d2   = d;
-            best = cell->active_cell_index();
-          }
-      }
+    const auto               &body = *impl->bodies.at(b);
+    const unsigned int        best = nearest_cell(body, X, Y);
     std::vector<unsigned int> nodes;
     for (const unsigned int k : body.cell_nodes[best])
       nodes.push_back(body.first_node + k);

@@ -19,12 +19,7 @@ namespace fdem
     std::vector<std::string>
     names_of(ParameterHandler &prm, const std::string &entry)
     {
-      std::vector<std::string> names;
-      for (const auto &n :
-           dealii::Utilities::split_string_list(prm.get(entry), ','))
-        if (!n.empty())
-          names.push_back(n);
-      return names;
+      return split_names(prm.get(entry));
     }
 
     void

@@ -30,12 +30,7 @@ namespace fdem
     std::vector<std::string>
     get_names(ParameterHandler &prm, const std::string &entry)
     {
-      std::vector<std::string> names;
-      for (const auto &n :
-           dealii::Utilities::split_string_list(prm.get(entry), ','))
-        if (!n.empty())
-          names.push_back(n);
-      return names;
+      return split_names(prm.get(entry));
     }
 
     const dealii::Patterns::List two_doubles(Double(), 2, 2);
@@ -147,6 +142,16 @@ namespace fdem
     if (given && type != "expression" && spec.file.empty())
       throw InputError("entry 'File' is empty: a history of Type " + type +
                        " needs the record file");
+  }
+
+  std::vector<std::string>
+  split_names(const std::string &list)
+  {
+    std::vector<std::string> names;
+    for (const auto &n : dealii::Utilities::split_string_list(list, ','))
+      if (!n.empty())
+        names.push_back(n);
+    return names;
   }
 
   void

@@ -25,6 +25,10 @@ namespace fdem
     using std::runtime_error::runtime_error;
   };
 
+  // The non-empty names of a comma-separated list entry ("a, b, c").
+  std::vector<std::string>
+  split_names(const std::string &list);
+
   // Each struct below is one subsection of a scene file, declared and parsed
   // in one place (deal.II step-44's pattern).
 
