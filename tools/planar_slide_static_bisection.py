@@ -27,7 +27,7 @@ end
 subsection Time
   set End time = 2
 end
-subsection Boundary source
+subsection Boundary bottom
   subsection Ground motion x
     set Expression = 0
   end
@@ -35,9 +35,6 @@ end
 subsection Joint joint
   set Peak friction angle = {phi}
   set Residual friction angle = {phi}
-end
-subsection Initial state
-  set Maximum relaxation steps = 100000
 end
 subsection Output
   set Write VTU = false

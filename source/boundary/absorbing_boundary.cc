@@ -6,6 +6,8 @@
 #include <fdem/fe/body.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <utility>
@@ -16,7 +18,8 @@ namespace fdem
   AbsorbingBoundary::add_faces(const Body                        &body,
                                const SceneMesh::Region           &line,
                                std::shared_ptr<const TimeHistory> vx_in,
-                               std::shared_ptr<const TimeHistory> vy_in)
+                               std::shared_ptr<const TimeHistory> vy_in,
+                               const bool static_reactions)
   {
     // The line's segments as pairs of scene mesh points.
     std::set<std::pair<unsigned int, unsigned int>> segments;
@@ -27,16 +30,17 @@ namespace fdem
     const double rho = mat.density;
     const double cp = mat.p_wave_speed(), cs = mat.s_wave_speed();
 
-    const dealii::QGauss<1>              face_quadrature(2);
-    dealii::FEFaceValues<2>              fe_face(*body.mapping,
+    const dealii::QGauss<1>                       face_quadrature(2);
+    dealii::FEFaceValues<2>                       fe_face(*body.mapping,
                                     *body.fe,
                                     face_quadrature,
                                     dealii::update_values |
                                       dealii::update_JxW_values |
                                       dealii::update_normal_vectors);
-    const auto                          &fe = *body.fe;
-    std::map<unsigned int, NodalDamping> at_node;
-    unsigned int                         n_faces = 0;
+    const auto                                   &fe = *body.fe;
+    std::map<unsigned int, NodalDamping>          at_node;
+    std::map<unsigned int, std::array<double, 2>> normal_at_node;
+    unsigned int                                  n_faces = 0;
     for (const auto &cell : body.dof_handler.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
         {
@@ -74,6 +78,9 @@ namespace fdem
                   d.cxx += w * N * dxx;
                   d.cxy += w * N * dxy;
                   d.cyy += w * N * dyy;
+                  auto &nn = normal_at_node[node];
+                  nn[0] += w * N * n[0];
+                  nn[1] += w * N * n[1];
                 }
             }
         }
@@ -91,13 +98,51 @@ namespace fdem
         damping_.push_back(d);
         hx.push_back(ix);
         hy.push_back(iy);
+        const auto  &nn = normal_at_node[node];
+        const double l  = std::hypot(nn[0], nn[1]);
+        normal_x.push_back(l > 0 ? nn[0] / l : 0.);
+        normal_y.push_back(l > 0 ? nn[1] / l : 0.);
+        holds.push_back(static_reactions);
       }
     return n_faces;
+  }
+
+  std::vector<AbsorbingBoundary::HeldNode>
+  AbsorbingBoundary::held_nodes() const
+  {
+    std::vector<HeldNode> held;
+    for (std::size_t k = 0; k < damping_.size(); ++k)
+      if (holds[k])
+        held.push_back({damping_[k].node, normal_x[k], normal_y[k]});
+    return held;
+  }
+
+  void
+  AbsorbingBoundary::set_static_loads(const std::vector<unsigned int> &nodes,
+                                      const std::vector<double>       &fx,
+                                      const std::vector<double>       &fy,
+                                      const NodalState                &s)
+  {
+    load_node = nodes;
+    load_fx   = fx;
+    load_fy   = fy;
+    load_x0.resize(nodes.size());
+    load_y0.resize(nodes.size());
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      {
+        load_x0[k] = s.x[nodes[k]];
+        load_y0[k] = s.y[nodes[k]];
+      }
   }
 
   void
   AbsorbingBoundary::add_forces(NodalState &s, const double dt)
   {
+    for (std::size_t k = 0; k < load_node.size(); ++k)
+      {
+        s.fx[load_node[k]] += load_fx[k];
+        s.fy[load_node[k]] += load_fy[k];
+      }
     if (!has_incident)
       return;
     auto &v = v_in;
@@ -144,10 +189,19 @@ namespace fdem
   }
 
   void
-  AbsorbingBoundary::energy(const NodalState &,
+  AbsorbingBoundary::energy(const NodalState        &s,
                             std::vector<EnergyTerm> &terms) const
   {
     terms.push_back({"absorbing boundaries", absorbed, EnergyTerm::dissipated});
+    if (!load_node.empty())
+      {
+        // Constant loads: their work is F . (x - x0).
+        double W = 0;
+        for (std::size_t k = 0; k < load_node.size(); ++k)
+          W += load_fx[k] * (s.x[load_node[k]] - load_x0[k]) +
+               load_fy[k] * (s.y[load_node[k]] - load_y0[k]);
+        terms.push_back({"static reactions work", W, EnergyTerm::work});
+      }
     if (has_incident)
       terms.push_back({"incident wave work", incident_work, EnergyTerm::work});
   }

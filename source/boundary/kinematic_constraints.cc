@@ -1,6 +1,8 @@
 #include <deal.II/base/function_parser.h>
 
 #include <fdem/boundary/kinematic_constraints.h>
+
+#include <algorithm>
 #include <fdem/scene/parameters.h>
 
 #include <cmath>
@@ -38,6 +40,43 @@ namespace fdem
   KinematicConstraints::is_constrained(const unsigned int node) const
   {
     return node < index_of_node.size() && index_of_node[node] >= 0;
+  }
+
+  void
+  KinematicConstraints::share_tie_forces(const NodalState    &s,
+                                         std::vector<double> &fx,
+                                         std::vector<double> &fy) const
+  {
+    for (const auto &g : ties)
+      {
+        double m = 0, gx = 0, gy = 0;
+        for (const unsigned int n : g)
+          {
+            m += s.mass[n];
+            gx += fx[n];
+            gy += fy[n];
+          }
+        for (const unsigned int n : g)
+          {
+            fx[n] = gx * s.mass[n] / m;
+            fy[n] = gy * s.mass[n] / m;
+          }
+      }
+  }
+
+  void
+  KinematicConstraints::release(const std::vector<unsigned int> &nodes)
+  {
+    for (const unsigned int n : nodes)
+      if (is_constrained(n))
+        entries_[index_of_node[n]].kind = 4; // marked for removal
+    entries_.erase(std::remove_if(entries_.begin(),
+                                  entries_.end(),
+                                  [](const Entry &e) { return e.kind == 4; }),
+                   entries_.end());
+    std::fill(index_of_node.begin(), index_of_node.end(), -1);
+    for (std::size_t k = 0; k < entries_.size(); ++k)
+      index_of_node[entries_[k].node] = k;
   }
 
   void

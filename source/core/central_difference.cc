@@ -78,6 +78,17 @@ namespace fdem
     const double *fx = s.fx.data(), *fy = s.fy.data(), *im = s.inv_mass.data();
     if (local_damping > 0)
       {
+        // Local damping opposes each node's own unbalanced force; for tied
+        // nodes that is their share of the group's (one body's side alone
+        // would lock the tie).
+        if (constraints && constraints->n_ties() > 0)
+          {
+            tie_fx = s.fx;
+            tie_fy = s.fy;
+            constraints->share_tie_forces(s, tie_fx, tie_fy);
+            fx = tie_fx.data();
+            fy = tie_fy.data();
+          }
         const double a = local_damping;
         parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
           for (std::size_t i = i0; i < i1; ++i)

@@ -205,9 +205,13 @@ namespace fdem
     double energy_scale = 0;
     // Below this energy the balance error is round-off: the strain energy
     // of the scene at a uniform strain of about 1e-6, 1e-12 sum E A [J/m].
-    double              energy_floor = 0;
-    std::vector<double> x_start, y_start;
-    bool                initialized = false;
+    double energy_floor = 0;
+    // Energy terms (and kinetic energy, first) at the last health check,
+    // to name what grew when the balance fails.
+    std::vector<EnergyTerm> last_terms;
+    unsigned long           last_check_step = 0;
+    std::vector<double>     x_start, y_start;
+    bool                    initialized = false;
 
     explicit Impl(const Parameters &p);
     void
@@ -409,7 +413,8 @@ namespace fdem
           {
             unsigned int n_faces = 0;
             for (const auto &b : bodies)
-              n_faces += absorbing.add_faces(*b, *line, hx, hy);
+              n_faces +=
+                absorbing.add_faces(*b, *line, hx, hy, bc.static_reactions);
             if (n_faces == 0)
               throw InputError(prm.file + ": absorbing boundary '" + bc.name +
                                "' has no segment on the boundary of a body");
@@ -822,6 +827,22 @@ namespace fdem
       m.dt = m.prm.time.safety_factor * m.dt_stable;
 
     auto forces = [&m](NodalState &st) { m.integrator.compute_forces(st, 0); };
+
+    // Absorbing boundaries with static reactions are held along their
+    // normal while the initial state settles (nodes constrained otherwise
+    // keep their own constraint).
+    std::vector<unsigned int> held;
+    for (const auto &h : m.absorbing.held_nodes())
+      if (!m.constraints.is_constrained(h.node) ||
+          std::find(held.begin(), held.end(), h.node) != held.end())
+        {
+          if (held.empty() || held.back() != h.node)
+            held.push_back(h.node);
+          m.constraints.roller(h.node, h.nx, h.ny);
+        }
+    std::sort(held.begin(), held.end());
+    held.erase(std::unique(held.begin(), held.end()), held.end());
+
     if (m.prm.initial_state.static_solve)
       for (const auto &b : m.bodies)
         if (!b->discontinuous)
@@ -840,6 +861,36 @@ namespace fdem
           }
     if (m.prm.initial_state.dynamic_relaxation)
       m.relax();
+
+    if (!held.empty())
+      {
+        // The holds' reactions become constant loads: minus the normal
+        // part of the unbalanced force (all of it at a corner held along
+        // two normals).
+        forces(s);
+        std::vector<double> rx(held.size()), ry(held.size());
+        for (const auto &e : m.constraints.entries())
+          {
+            const auto it = std::lower_bound(held.begin(), held.end(), e.node);
+            if (it == held.end() || *it != e.node)
+              continue;
+            const std::size_t k  = it - held.begin();
+            const double      fx = s.fx[e.node], fy = s.fy[e.node];
+            if (e.kind == 1)
+              {
+                const double fn = fx * e.nx + fy * e.ny;
+                rx[k]           = -fn * e.nx;
+                ry[k]           = -fn * e.ny;
+              }
+            else
+              {
+                rx[k] = -fx;
+                ry[k] = -fy;
+              }
+          }
+        m.constraints.release(held);
+        m.absorbing.set_static_loads(held, rx, ry, s);
+      }
 
     for (const auto &b : m.bodies)
       for (unsigned int k = 0; k < b->n_nodes; ++k)
@@ -979,10 +1030,58 @@ namespace fdem
         const double err   = energy_balance_error();
         const bool   above = m.energy_scale > m.energy_floor;
         m.energy_scale     = scale;
+        std::vector<EnergyTerm> terms;
+        m.total_energy(terms);
+        terms.insert(terms.begin(),
+                     {"kinetic",
+                      m.integrator.kinetic_energy(s),
+                      EnergyTerm::stored});
+        // The terms that changed most since the last check, and the
+        // fastest node.
+        std::string grew;
+        if (m.last_terms.size() == terms.size())
+          {
+            std::vector<std::pair<double, std::string>> d;
+            for (std::size_t k = 0; k < terms.size(); ++k)
+              d.push_back({std::abs(terms[k].value - m.last_terms[k].value),
+                           terms[k].name});
+            std::sort(d.rbegin(), d.rend());
+            for (std::size_t k = 0; k < std::min<std::size_t>(3, d.size()); ++k)
+              {
+                char buf[96];
+                std::snprintf(buf,
+                              sizeof(buf),
+                              "%s%s %.4g J/m",
+                              k ? ", " : "",
+                              d[k].second.c_str(),
+                              d[k].first);
+                grew += buf;
+              }
+            std::size_t fast = 0;
+            for (std::size_t i = 0; i < s.n_nodes(); ++i)
+              if (std::hypot(s.vx[i], s.vy[i]) >
+                  std::hypot(s.vx[fast], s.vy[fast]))
+                fast = i;
+            char buf[160];
+            std::snprintf(buf,
+                          sizeof(buf),
+                          "; the fastest node, %zu of %s, moves at %.4g m/s "
+                          "at (%.6g, %.6g)",
+                          fast,
+                          body_name(s.body[fast]).c_str(),
+                          std::hypot(s.vx[fast], s.vy[fast]),
+                          s.x[fast],
+                          s.y[fast]);
+            grew = " (largest changes since the last check, step " +
+                   std::to_string(m.last_check_step) + ": " + grew + buf + ")";
+          }
+        m.last_terms      = std::move(terms);
+        m.last_check_step = s.step;
         if (above && !(err <= tp.energy_tolerance))
           throw RunError("energy balance error " + std::to_string(err) +
                          " over the tolerance 'Time/Energy tolerance' = " +
                          std::to_string(tp.energy_tolerance) + " " + when +
+                         grew +
                          ": the total energy grows beyond the work put in. "
                          "Likely cause: a time step too large for the "
                          "penalties (contact, cohesive) or the elements "

@@ -34,7 +34,30 @@ namespace fdem
 
     // Boundary constraints on the displacement increments.
     AffineConstraints<double> cm;
-    unsigned int              n_held = 0;
+    // Whether the held directions stop the three rigid motions of the
+    // body: the Gram matrix of the rigid modes (x, y, rotation about the
+    // centroid) restricted to the held directions must be regular.
+    double xc = 0, yc = 0;
+    for (unsigned int k = 0; k < body.n_nodes; ++k)
+      {
+        xc += s.X[body.first_node + k] / body.n_nodes;
+        yc += s.Y[body.first_node + k] / body.n_nodes;
+      }
+    double Lc = 0;
+    for (unsigned int k = 0; k < body.n_nodes; ++k)
+      Lc = std::max(Lc,
+                    std::hypot(s.X[body.first_node + k] - xc,
+                               s.Y[body.first_node + k] - yc));
+    Lc             = std::max(Lc, 1e-300);
+    double G[3][3] = {};
+    auto   held =
+      [&](const unsigned int node, const double dx_, const double dy_) {
+        const double r[3] = {
+          dx_, dy_, (-dx_ * (s.Y[node] - yc) + dy_ * (s.X[node] - xc)) / Lc};
+        for (unsigned int a = 0; a < 3; ++a)
+          for (unsigned int b = 0; b < 3; ++b)
+            G[a][b] += r[a] * r[b];
+      };
     for (const auto &e : constraints.entries())
       {
         if (e.node < body.first_node ||
@@ -42,7 +65,12 @@ namespace fdem
           continue;
         const unsigned int k  = e.node - body.first_node;
         const auto         dx = body.node_dof_x[k], dy = body.node_dof_y[k];
-        ++n_held;
+        if (e.kind == 0 || (e.kind == 2 && e.holds_x()))
+          held(e.node, 1, 0);
+        if (e.kind == 0 || (e.kind == 2 && e.holds_y()))
+          held(e.node, 0, 1);
+        if (e.kind == 1)
+          held(e.node, e.nx, e.ny);
         if (e.kind == 0)
           {
             cm.add_line(dx);
@@ -70,8 +98,14 @@ namespace fdem
           }
       }
     cm.close();
-    if (n_held == 0)
-      return result; // a free body has no static solution
+    {
+      const double det = G[0][0] * (G[1][1] * G[2][2] - G[1][2] * G[2][1]) -
+                         G[0][1] * (G[1][0] * G[2][2] - G[1][2] * G[2][0]) +
+                         G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
+      const double tr = G[0][0] + G[1][1] + G[2][2];
+      if (!(det > 1e-12 * tr * tr * tr))
+        return result; // a body free to move has no static solution
+    }
 
     // Small-strain stiffness at the reference configuration.
     DynamicSparsityPattern dsp(n);

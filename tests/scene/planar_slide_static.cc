@@ -24,7 +24,7 @@ namespace
            "subsection Time\n set End time = " +
            std::to_string(end_time) +
            "\nend\n"
-           "subsection Boundary source\n subsection Ground motion x\n"
+           "subsection Boundary bottom\n subsection Ground motion x\n"
            "  set Expression = 0\n end\nend\n"
            "subsection Joint joint\n set Peak friction angle = " +
            std::to_string(phi) +

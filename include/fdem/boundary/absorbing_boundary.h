@@ -25,6 +25,11 @@ namespace fdem
   // (Mejia & Dawkins 1992; Itasca's quiet base in FLAC, UDEC and 3DEC). The
   // energy absorbed by the dashpots and the work of the incident wave enter
   // the energy balance.
+  // With static reactions (Itasca's quiet boundaries) the boundary also
+  // carries the static load of the model: its nodes are held along the
+  // boundary normal while the initial state settles (held_nodes()), and
+  // the reactions of those holds then act as constant nodal loads
+  // (set_static_loads()), whose work enters the balance.
   class AbsorbingBoundary : public ForceContributor
   {
   public:
@@ -36,7 +41,27 @@ namespace fdem
     add_faces(const Body                        &body,
               const SceneMesh::Region           &line,
               std::shared_ptr<const TimeHistory> vx_in,
-              std::shared_ptr<const TimeHistory> vy_in);
+              std::shared_ptr<const TimeHistory> vy_in,
+              bool                               static_reactions = false);
+
+    // A node of a boundary with static reactions and that boundary's
+    // outward unit normal there (a corner node of two such boundaries
+    // appears twice).
+    struct HeldNode
+    {
+      unsigned int node;
+      double       nx, ny;
+    };
+    std::vector<HeldNode>
+    held_nodes() const;
+
+    // Constant loads (Fx, Fy) on nodes from now on; positions x, y are the
+    // reference of their work.
+    void
+    set_static_loads(const std::vector<unsigned int> &nodes,
+                     const std::vector<double>       &fx,
+                     const std::vector<double>       &fy,
+                     const NodalState                &s);
 
     std::string
     name() const override
@@ -81,6 +106,14 @@ namespace fdem
 
     double absorbed      = 0;
     double incident_work = 0;
+
+    // Per entry of damping_: outward normal and whether it carries static
+    // reactions.
+    std::vector<double> normal_x, normal_y;
+    std::vector<bool>   holds;
+    // Static loads, their nodes and the positions where they started.
+    std::vector<unsigned int> load_node;
+    std::vector<double>       load_fx, load_fy, load_x0, load_y0;
   };
 } // namespace fdem
 

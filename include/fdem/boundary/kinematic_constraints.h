@@ -123,6 +123,19 @@ namespace fdem
     {
       return entries_;
     }
+    // Shares the summed force of each tie group out to its nodes in
+    // proportion to their masses (what the update of the group as one node
+    // gives each of them); other nodes keep theirs. A per-node law such as
+    // local damping must see these, not one body's side of the tie.
+    void
+    share_tie_forces(const NodalState    &s,
+                     std::vector<double> &fx,
+                     std::vector<double> &fy) const;
+
+    // Removes the constraints of the given nodes (ties stay).
+    void
+    release(const std::vector<unsigned int> &nodes);
+
     // Whether node i is constrained at all.
     bool
     is_constrained(unsigned int node) const;

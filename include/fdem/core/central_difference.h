@@ -114,6 +114,8 @@ namespace fdem
     std::vector<DampingPart> damping_parts;
     // Per damped node: v(n-1/2) and the damped update, x and y.
     std::vector<double> damp_vm, damp_vf;
+    // Forces with tie groups shared out, for local damping.
+    std::vector<double> tie_fx, tie_fy;
   };
 } // namespace fdem
 
