@@ -333,6 +333,26 @@ namespace fdem
       k.o[1] = dx1 * k.nx + dy1 * k.ny;
       k.s[1] = dx1 * tx + dy1 * ty;
     }
+
+    // Whether the two edges of an interface (a0 a1 and b0 b1, parallel at
+    // the start) have turned more than 45 degrees against each other, or
+    // an end has closed by more than half the edge length.
+    inline bool
+    torn(const unsigned int *nd,
+         const double       *x,
+         const double       *y,
+         const Kinematics   &k,
+         const double        length)
+    {
+      const unsigned int a0 = nd[0], a1 = nd[1], b0 = nd[2], b1 = nd[3];
+      const double       ax = x[a1] - x[a0], ay = y[a1] - y[a0];
+      const double       bx = x[b1] - x[b0], by = y[b1] - y[b0];
+      const double       dot = ax * bx + ay * by;
+      if (dot <= 0 ||
+          dot * dot < 0.5 * (ax * ax + ay * ay) * (bx * bx + by * by))
+        return true;
+      return k.o[0] < -0.5 * length || k.o[1] < -0.5 * length;
+    }
   } // namespace
 
   void
@@ -414,19 +434,39 @@ namespace fdem
             newly.push_back(i);
           }
         double sg[2], ta[2];
-        for (unsigned int e = 0; e < 2; ++e)
+        if (state[i] != intact_state && torn(nd, x, y, kin, length[i]))
           {
-            PointState  tmp;
-            PointState &p = grow ? trial[2 * i + e] : tmp;
-            evaluate(i,
-                     kin.o[e],
-                     kin.s[e],
-                     state[i] == intact_state ? 0. : damage[2 * i + e],
-                     grow,
-                     p);
-            sg[e] = p.sigma;
-            ta[e] = p.tau;
+            // A softening interface whose faces have turned far from each
+            // other or closed deep into each other: its frame (the mid-line
+            // of its two edges) means nothing any more, so it breaks now,
+            // releasing what it still stores; contact between the cells of
+            // a crack takes over in compression.
+            for (unsigned int e = 0; e < 2; ++e)
+              {
+                if (grow)
+                  {
+                    PointState &p = trial[2 * i + e];
+                    p             = previous[2 * i + e];
+                    p.sigma = p.tau = 0;
+                    p.D             = 1;
+                  }
+                sg[e] = ta[e] = 0;
+              }
           }
+        else
+          for (unsigned int e = 0; e < 2; ++e)
+            {
+              PointState  tmp;
+              PointState &p = grow ? trial[2 * i + e] : tmp;
+              evaluate(i,
+                       kin.o[e],
+                       kin.s[e],
+                       state[i] == intact_state ? 0. : damage[2 * i + e],
+                       grow,
+                       p);
+              sg[e] = p.sigma;
+              ta[e] = p.tau;
+            }
         const double w = 0.5 * length[i];
         for (unsigned int e = 0; e < 2; ++e)
           {

@@ -54,6 +54,17 @@ namespace fdem
         on_boundary[e.first] = on_boundary[e.second] = true;
         boundary_edges.insert(e);
       }
+    // Cells with an edge on a broken interface.
+    std::vector<bool> on_crack(tria.n_active_cells(), false);
+    if (!broken_edges.empty())
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          {
+            const unsigned int a = cell->face(f)->vertex_index(0);
+            const unsigned int b = cell->face(f)->vertex_index(1);
+            if (broken_edges.count({std::min(a, b), std::max(a, b)}))
+              on_crack[cell->active_cell_index()] = true;
+          }
     const auto           &V = tria.get_vertices();
     std::vector<Triangle> tris;
     for (const auto &cell : tria.active_cell_iterators())
@@ -88,8 +99,10 @@ namespace fdem
             Triangle t;
             t.owner = body.index;
             t.cell  = 2 * c + h;
-            t.group = group_of(body.index,
-                               cell_fragment.empty() ? 0 : cell_fragment[c]);
+            t.group = on_crack[c] ?
+                        cell_group_of(body.index, c) :
+                        group_of(body.index,
+                                 cell_fragment.empty() ? 0 : cell_fragment[c]);
             for (unsigned int e = 0; e < 3; ++e)
               {
                 t.point[e]           = body.first_node + nodes[lv[e]];
@@ -281,8 +294,8 @@ namespace fdem
       std::sort(candidates_.begin() + start[i],
                 candidates_.begin() + start[i + 1],
                 [this](const auto &a, const auto &b) {
-                  const unsigned int ga = triangles_[a.second].group;
-                  const unsigned int gb = triangles_[b.second].group;
+                  const std::uint64_t ga = triangles_[a.second].group;
+                  const std::uint64_t gb = triangles_[b.second].group;
                   return ga < gb || (ga == gb && a.second < b.second);
                 });
   }

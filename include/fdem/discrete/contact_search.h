@@ -28,7 +28,7 @@ namespace fdem
   // the ones on a surface: as contactor, only those are integrated (the
   // contributions of an interior edge of a body cancel between its two
   // cells). Triangles of the same group never contact: a group is a body,
-  // a fragment of a fracturable body, or a wall.
+  // a fragment of a fracturable body, a cell on a crack, or a wall.
   class ContactSearch
   {
   public:
@@ -37,17 +37,28 @@ namespace fdem
       std::array<unsigned int, 3> point; // counter-clockwise
       unsigned int                owner; // body index, or wall index
       unsigned int                cell;  // id within the owner (history key)
-      unsigned int                group;
+      std::uint64_t               group;
       unsigned char free_edges = 0; // bit e: edge (point[e], point[e+1])
       bool          rigid      = false;
     };
 
     // The group of fragment f of an owner: groups of different owners
     // never coincide. A body's triangles start in group_of(owner, 0).
-    static unsigned int
+    static std::uint64_t
     group_of(unsigned int owner, unsigned int fragment)
     {
-      return (owner << 20) | fragment;
+      return (std::uint64_t(owner) << 33) | fragment;
+    }
+    // The group of a single cell c of an owner: a cell on a crack is a
+    // group of its own, so the two faces of a crack that has not (yet)
+    // cut its fragment in two still contact each other when the crack
+    // closes; its bonded neighbours then touch it through contact as well
+    // as through their cohesive interface (in Munjiza's scheme contact acts
+    // between all pairs).
+    static std::uint64_t
+    cell_group_of(unsigned int owner, unsigned int c)
+    {
+      return (std::uint64_t(owner) << 33) | (std::uint64_t(1) << 32) | c;
     }
 
     void

@@ -6,6 +6,7 @@
 #include <fdem/discrete/joint_shear_law.h>
 
 #include <array>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <utility>
@@ -196,7 +197,8 @@ namespace fdem
   private:
     struct Key
     {
-      unsigned int owner, cell, group;
+      unsigned int  owner, cell;
+      std::uint64_t group;
       bool
       operator<(const Key &o) const
       {
