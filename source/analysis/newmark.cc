@@ -375,6 +375,37 @@ namespace fdem::analysis
 
 
 
+  std::vector<double>
+  low_pass(const std::vector<double> &x, const double dt, const double fc)
+  {
+    if (x.empty())
+      return x;
+    const double K    = std::tan(M_PI * fc * dt);
+    const double r2   = std::sqrt(2.);
+    const double norm = 1. / (1. + r2 * K + K * K);
+    const double b0 = K * K * norm, b1 = 2 * b0, b2 = b0;
+    const double a1 = 2 * (K * K - 1) * norm, a2 = (1 - r2 * K + K * K) * norm;
+    auto         pass = [&](std::vector<double> &y) {
+      // Start from the steady state of a constant input y[0].
+      double x1 = y[0], x2 = y[0], y1 = y[0], y2 = y[0];
+      for (double &v : y)
+        {
+          const double out = b0 * v + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
+          x2               = x1;
+          x1               = v;
+          y2               = y1;
+          y1               = out;
+          v                = out;
+        }
+    };
+    std::vector<double> y = x;
+    pass(y);
+    std::reverse(y.begin(), y.end());
+    pass(y);
+    std::reverse(y.begin(), y.end());
+    return y;
+  }
+
   void
   write_csv(const NewmarkResult &result, std::ostream &out)
   {

@@ -85,7 +85,10 @@ namespace fdem
           }
         return m;
       }
-    // A probe's x acceleration from probes.csv of an earlier run.
+    // A probe's x velocity from probes.csv of an earlier run: its
+    // derivative between samples (the mean acceleration over each CSV
+    // interval, which already averages out chatter faster than it),
+    // resampled uniformly, then low-pass filtered.
     const std::string file =
       prm.scene.output_directory + "/" + prm.scene.name + "/probes.csv";
     std::ifstream in(file);
@@ -98,11 +101,11 @@ namespace fdem
     std::string        col;
     int                k = -1;
     for (int i = 0; std::getline(hs, col, ','); ++i)
-      if (col == name + "_ax")
+      if (col == name + "_vx")
         k = i;
     if (k < 0)
-      throw InputError(file + ": no column '" + name + "_ax'");
-    std::vector<double> t, a;
+      throw InputError(file + ": no column '" + name + "_vx'");
+    std::vector<double> t, v;
     std::string         line;
     while (std::getline(in, line))
       {
@@ -112,16 +115,23 @@ namespace fdem
             if (i == 0)
               t.push_back(std::stod(col));
             if (i == k)
-              a.push_back(std::stod(col));
+              v.push_back(std::stod(col));
           }
       }
-    if (t.size() < 2)
-      throw InputError(file + ": fewer than two rows");
+    if (t.size() < 3)
+      throw InputError(file + ": fewer than three rows");
     // Resample uniformly (the CSV interval is nearly uniform).
-    const double dt = (t.back() - t.front()) / (t.size() - 1);
-    m.start_time    = t.front();
-    m.time_step     = dt;
-    std::size_t j   = 0;
+    const double        dt = (t.back() - t.front()) / (t.size() - 1);
+    std::vector<double> a(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i)
+      {
+        const std::size_t i0 = i > 0 ? i - 1 : 0;
+        const std::size_t i1 = i + 1 < t.size() ? i + 1 : i;
+        a[i]                 = (v[i1] - v[i0]) / (t[i1] - t[i0]);
+      }
+    m.start_time  = t.front();
+    m.time_step   = dt;
+    std::size_t j = 0;
     for (std::size_t i = 0; i < t.size(); ++i)
       {
         const double ti = t.front() + i * dt;
@@ -129,6 +139,18 @@ namespace fdem
           ++j;
         const double w = std::clamp((ti - t[j]) / (t[j + 1] - t[j]), 0., 1.);
         m.horizontal.push_back((1 - w) * a[j] + w * a[j + 1]);
+      }
+    const double fc = prm.classical.record_cutoff;
+    if (fc > 0)
+      {
+        if (!(fc < 0.5 / dt))
+          throw InputError(prm.file +
+                           ": 'Classical methods/Newmark record cutoff' = " +
+                           std::to_string(fc) +
+                           " Hz is not below the Nyquist frequency of the "
+                           "probe record, " +
+                           std::to_string(0.5 / dt) + " Hz");
+        m.horizontal = analysis::low_pass(m.horizontal, dt, fc);
       }
     return m;
   }

@@ -494,6 +494,18 @@ namespace fdem
                       "true",
                       Bool(),
                       "Type velocity: whether vy is prescribed.");
+    prm.declare_entry("Static reactions",
+                      "true",
+                      Bool(),
+                      "Type absorbing: the boundary carries the static load "
+                      "of the model (Itasca's quiet boundaries): while the "
+                      "initial state settles (static solve, dynamic "
+                      "relaxation) its nodes are held along the boundary "
+                      "normal; then the holds are released and their "
+                      "reaction forces stay on as constant loads, beside "
+                      "the dashpots. false: dashpots only (a gravity-loaded "
+                      "model then sinks through its absorbing bottom "
+                      "unless a base region or a constraint holds it).");
     // Ground motion x, y: for Type velocity the prescribed velocity
     // component (in place of Velocity x, y); for Type absorbing the
     // particle velocity of the incident wave.
@@ -516,6 +528,7 @@ namespace fdem
     velocity_y          = prm.get("Velocity y");
     constrain_x         = prm.get_bool("Constrain x");
     constrain_y         = prm.get_bool("Constrain y");
+    static_reactions    = prm.get_bool("Static reactions");
     parse_ground_motion(prm, ground_motion);
     const std::string where = "subsection 'Boundary " + boundary_name + "': ";
     for (unsigned int d = 0; d < 2; ++d)
@@ -745,8 +758,16 @@ namespace fdem
                       "'input' (the derivative of the x ground motion of the "
                       "seismic source or of the velocity boundary that has "
                       "one) or the name of a probe, whose x acceleration is "
-                      "read from the probes.csv of an earlier run of the "
-                      "scene.");
+                      "the derivative of its velocity in the probes.csv of "
+                      "an earlier run of the scene.");
+    prm.declare_entry("Newmark record cutoff",
+                      "10",
+                      Double(0),
+                      "For a probe record: corner frequency of the "
+                      "zero-phase low-pass filter (2nd-order Butterworth, "
+                      "run forward and backward) applied to its "
+                      "acceleration, which carries the contact chatter of "
+                      "the FEM/DEM run; 0: no filter [Hz].");
     prm.leave_subsection();
   }
 
@@ -762,6 +783,7 @@ namespace fdem
     joint               = prm.get("Joint");
     block               = prm.get("Block");
     record              = prm.get("Newmark record");
+    record_cutoff       = prm.get_double("Newmark record cutoff");
     prm.leave_subsection();
   }
 

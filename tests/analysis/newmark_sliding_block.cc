@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests.h"
 
@@ -230,5 +231,48 @@ main()
     log.check_true("(d) CSV: header and one line per sample",
                    text.rfind("t,a_ground,v_rel,slip\n", 0) == 0 &&
                      lines == r_peak.time.size() + 1);
+  }
+
+  {
+    // The zero-phase low-pass filter for probe records, forward and
+    // backward 2nd-order Butterworth by the bilinear transform: the gain
+    // of the pair is |H|^2 = 1 / (1 + (tan(pi f dt) / tan(pi fc dt))^4),
+    // 1/2 at fc; checked at fc, fc / 5 and 4 fc, and no phase shift.
+    const double dt = 0.01, fc = 10;
+    auto         amplitude = [&](const double f, double &shift) {
+      std::vector<double> x(4000);
+      for (std::size_t i = 0; i < x.size(); ++i)
+        x[i] = std::sin(2 * M_PI * f * i * dt);
+      const auto y = low_pass(x, dt, fc);
+      // Least-squares fit of a sin + b cos over the middle half.
+      double ss = 0, cc = 0, sc = 0, ys = 0, yc = 0;
+      for (std::size_t i = 1000; i < 3000; ++i)
+        {
+          const double sn = std::sin(2 * M_PI * f * i * dt);
+          const double cs = std::cos(2 * M_PI * f * i * dt);
+          ss += sn * sn;
+          cc += cs * cs;
+          sc += sn * cs;
+          ys += y[i] * sn;
+          yc += y[i] * cs;
+        }
+      const double det = ss * cc - sc * sc;
+      const double a = (ys * cc - yc * sc) / det, b = (yc * ss - ys * sc) / det;
+      shift = std::abs(std::atan2(b, a));
+      return std::hypot(a, b);
+    };
+    auto gain = [&](const double f) {
+      return 1 /
+             (1 +
+              std::pow(std::tan(M_PI * f * dt) / std::tan(M_PI * fc * dt), 4));
+    };
+    double shift = 0;
+    for (const double f : {fc, fc / 5, 4 * fc})
+      log.check_relative("low-pass: gain at " + std::to_string(f / fc) + " fc",
+                         amplitude(f, shift),
+                         gain(f),
+                         1e-3);
+    amplitude(fc / 5, shift);
+    log.check_below("low-pass: phase shift at fc / 5 [rad]", shift, 1e-6);
   }
 }

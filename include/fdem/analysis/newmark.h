@@ -89,6 +89,14 @@ namespace fdem::analysis
     std::vector<double> vertical;   // a_v [m/s^2]: empty, or one per sample
   };
 
+  // Zero-phase low-pass filter of a uniformly sampled signal (interval dt):
+  // a 2nd-order Butterworth of corner frequency fc (bilinear transform),
+  // run forward and then backward, so the gain is that of a 4th-order
+  // filter, 1/2 at fc, with no phase shift. The signal is taken constant
+  // before its first and after its last sample.
+  std::vector<double>
+  low_pass(const std::vector<double> &x, double dt, double fc);
+
   struct NewmarkSettings
   {
     // Integration steps per record interval (classical Runge-Kutta on the

@@ -165,6 +165,9 @@ namespace fdem
     std::string velocity_y;
     bool        constrain_x;
     bool        constrain_y;
+    // Type absorbing: held during the initial state, then its reactions
+    // applied as constant loads.
+    bool static_reactions = true;
     // Subsections 'Ground motion x' and 'Ground motion y': for Type
     // velocity the prescribed velocity (in place of the expressions), for
     // Type absorbing the velocity of the incident wave (compliant base).
@@ -242,6 +245,7 @@ namespace fdem
     std::string joint;               // empty: the first joint
     std::string block;               // body whose area is checked
     std::string record;              // "input" or a probe name
+    double      record_cutoff = 10;  // low-pass of a probe record [Hz]
     static void
     declare(dealii::ParameterHandler &prm);
     void
