@@ -4,7 +4,10 @@ velocity at the block base against the input (probes.csv; the per-step
 nodal accelerations there are dominated by contact chatter).
 
 usage: /usr/bin/python3 tools/plot_planar_slide.py OUT.png LABEL=DIR [...]
-each DIR an output folder of prm/planar_slide.prm (output/planar_slide)."""
+           [newmark:LABEL=CSV ...]
+each DIR an output folder of prm/planar_slide.prm (output/planar_slide);
+each CSV a Newmark series (fdem --method newmark: t,a_ground,v_rel,slip),
+drawn dashed beside the FEM/DEM slips."""
 import csv
 import sys
 
@@ -22,7 +25,10 @@ def read(path):
 
 def main():
     out = sys.argv[1]
-    runs = [a.split("=", 1) for a in sys.argv[2:]]
+    runs = [a.split("=", 1) for a in sys.argv[2:]
+            if not a.startswith("newmark:")]
+    newmark = [a[len("newmark:"):].split("=", 1) for a in sys.argv[2:]
+               if a.startswith("newmark:")]
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     for label, d in runs:
         j = read(d + "/joints.csv")
@@ -34,6 +40,10 @@ def main():
                      lw=0.8, label=label + ": block base")
         except (OSError, KeyError):
             pass
+    for label, path in newmark:
+        n = read(path)
+        ax1.plot(n["t"], [100 * u for u in n["slip"]], "--",
+                 label="Newmark: " + label)
     if runs:
         try:
             p = read(runs[0][1] + "/probes.csv")

@@ -19,6 +19,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 MARKERS = {"lem": "s", "pseudo-static": "D", "newmark": "^", "fdem": "o"}
+COLOURS = {"lem": "tab:blue", "pseudo-static": "tab:purple",
+           "newmark": "tab:pink", "fdem": "tab:green"}
 
 
 def main():
@@ -34,14 +36,19 @@ def main():
         sel = [r for r in rows if r["quantity"] == q]
         nonzero = [float(r["error"]) for r in sel if float(r["error"]) > 0]
         floor = min(nonzero) / 10 if nonzero else 1e-3
+        seen = {}
         for r in sel:
             e = float(r["error"])
             y = e if e > 0 else floor
-            ax.loglog(float(r["wall_s"]), y, MARKERS.get(r["method"], "o"),
-                      markersize=8, label=r["method"])
-            ax.annotate(r["label"] + (" (exact)" if e == 0 else ""),
-                        (float(r["wall_s"]), y), textcoords="offset points",
-                        xytext=(6, 4), fontsize=8)
+            w = float(r["wall_s"])
+            ax.loglog(w, y, MARKERS.get(r["method"], "o"), markersize=8,
+                      color=COLOURS.get(r["method"], "k"), label=r["method"])
+            # Points at the same place get their labels stacked.
+            k = seen.get((w, y), 0)
+            seen[(w, y)] = k + 1
+            zero = "" if e > 0 or "reference" in r["label"] else " (exact)"
+            ax.annotate(r["label"] + zero, (w, y), textcoords="offset points",
+                        xytext=(6, 4 - 11 * k), fontsize=8)
         handles, labels = ax.get_legend_handles_labels()
         uniq = dict(zip(labels, handles))
         ax.legend(uniq.values(), uniq.keys(), fontsize=8, loc="best")
