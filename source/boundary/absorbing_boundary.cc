@@ -4,6 +4,7 @@
 #include <fdem/boundary/absorbing_boundary.h>
 #include <fdem/core/parallel.h>
 #include <fdem/fe/body.h>
+#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <map>
@@ -162,5 +163,19 @@ namespace fdem
   AbsorbingBoundary::add_damping_dissipation(const double energy)
   {
     absorbed += energy;
+  }
+
+  void
+  AbsorbingBoundary::save(const CheckpointGroup &g) const
+  {
+    g.write("absorbed", absorbed);
+    g.write("incident_work", incident_work);
+  }
+
+  void
+  AbsorbingBoundary::load(const CheckpointGroup &g)
+  {
+    g.read("absorbed", absorbed);
+    g.read("incident_work", incident_work);
   }
 } // namespace fdem

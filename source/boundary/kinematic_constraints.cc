@@ -1,6 +1,7 @@
 #include <deal.II/base/function_parser.h>
 
 #include <fdem/boundary/kinematic_constraints.h>
+#include <fdem/io/checkpoint.h>
 #include <fdem/scene/parameters.h>
 
 #include <cmath>
@@ -324,5 +325,17 @@ namespace fdem
       }
     zero_constrained(ux, uy);
     follow_constrained(ux, uy);
+  }
+
+  void
+  KinematicConstraints::save(const CheckpointGroup &g) const
+  {
+    g.write("work", work_);
+  }
+
+  void
+  KinematicConstraints::load(const CheckpointGroup &g)
+  {
+    g.read("work", work_);
   }
 } // namespace fdem

@@ -1,5 +1,6 @@
 #include <fdem/discrete/contact_search.h>
 #include <fdem/fe/body.h>
+#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <cmath>
@@ -285,5 +286,73 @@ namespace fdem
                   const unsigned int gb = triangles_[b.second].group;
                   return ga < gb || (ga == gb && a.second < b.second);
                 });
+  }
+
+  void
+  ContactSearch::save(const CheckpointGroup &g) const
+  {
+    g.write("n_rigid_points", static_cast<unsigned long>(rigid_x.size()));
+    std::vector<unsigned int> points;
+    for (const auto &t : triangles_)
+      points.insert(points.end(), t.point.begin(), t.point.end());
+    g.write("triangle_points", points);
+    write_member(g, "triangle_owner", triangles_, &Triangle::owner);
+    write_member(g, "triangle_cell", triangles_, &Triangle::cell);
+    write_member(g, "triangle_group", triangles_, &Triangle::group);
+    write_member(g, "triangle_free_edges", triangles_, &Triangle::free_edges);
+    write_member(g, "triangle_rigid", triangles_, &Triangle::rigid);
+    std::vector<unsigned int> pairs;
+    for (const auto &[i, j] : candidates_)
+      {
+        pairs.push_back(i);
+        pairs.push_back(j);
+      }
+    g.write("candidates", pairs);
+    g.write("moving", moving);
+    g.write("x_built", x_built);
+    g.write("y_built", y_built);
+    g.write("dirty", static_cast<unsigned long>(dirty));
+    g.write("rebuilds", rebuilds);
+    g.write("version", version_);
+  }
+
+  void
+  ContactSearch::load(const CheckpointGroup &g)
+  {
+    unsigned long n_rigid = 0;
+    g.read("n_rigid_points", n_rigid);
+    if (n_rigid != rigid_x.size())
+      throw InputError(g.file() + ": the rigid walls of the checkpoint (" +
+                       std::to_string(n_rigid) +
+                       " points) differ from the scene's (" +
+                       std::to_string(rigid_x.size()) + ")");
+    std::vector<unsigned int> points, pairs;
+    g.read("triangle_points", points);
+    read_member(g, "triangle_owner", triangles_, &Triangle::owner);
+    read_member(g, "triangle_cell", triangles_, &Triangle::cell);
+    read_member(g, "triangle_group", triangles_, &Triangle::group);
+    read_member(g, "triangle_free_edges", triangles_, &Triangle::free_edges);
+    read_member(g, "triangle_rigid", triangles_, &Triangle::rigid);
+    if (points.size() != 3 * triangles_.size())
+      throw InputError(g.file() + ": bad contact triangles in the checkpoint");
+    for (std::size_t t = 0; t < triangles_.size(); ++t)
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          triangles_[t].point[k] = points[3 * t + k];
+          if (points[3 * t + k] >= n_nodes + rigid_x.size())
+            throw InputError(g.file() +
+                             ": a contact triangle of the checkpoint names a "
+                             "node that the scene does not have");
+        }
+    g.read("candidates", pairs);
+    candidates_.clear();
+    for (std::size_t q = 0; q + 1 < pairs.size(); q += 2)
+      candidates_.emplace_back(pairs[q], pairs[q + 1]);
+    g.read("moving", moving);
+    g.read("x_built", x_built);
+    g.read("y_built", y_built);
+    g.read("dirty", dirty);
+    g.read("rebuilds", rebuilds);
+    g.read("version", version_);
   }
 } // namespace fdem

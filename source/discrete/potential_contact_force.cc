@@ -1,5 +1,6 @@
 #include <fdem/core/parallel.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <chrono>
@@ -1036,5 +1037,107 @@ namespace fdem
         out.emplace_back(nm + " shear stress", L > 0 ? T / L : 0.);
         out.emplace_back(nm + " normal stress", L > 0 ? N / L : 0.);
       }
+  }
+
+  void
+  PotentialContactForce::save(const CheckpointGroup &g) const
+  {
+    search_.save(g.group("search"));
+    write_member(g, "key_owner", keys, &Key::owner);
+    write_member(g, "key_cell", keys, &Key::cell);
+    write_member(g, "key_group", keys, &Key::group);
+    g.write("key_begin", key_begin);
+    write_member(g, "history_T", history, &History::T);
+    write_member(g, "history_a_max", history, &History::a_max);
+    write_member(g, "history_k", history, &History::k);
+    const auto &jp = joint_points_;
+    write_member(g, "joint_point_joint", jp, &JointPoint::joint);
+    write_member(g, "joint_point_owner", jp, &JointPoint::owner);
+    write_member(g, "joint_point_cell", jp, &JointPoint::cell);
+    write_member(g, "joint_point_a", jp, &JointPoint::a);
+    write_member(g, "joint_point_b", jp, &JointPoint::b);
+    write_member(g, "joint_point_length", jp, &JointPoint::length);
+    write_member(g, "joint_point_slip", jp, &JointPoint::slip);
+    write_member(g, "joint_point_shear", jp, &JointPoint::shear);
+    write_member(g, "joint_point_normal", jp, &JointPoint::normal);
+    write_member(g, "joint_point_in_contact", jp, &JointPoint::in_contact);
+    write_member(g, "joint_point_touched", jp, &JointPoint::touched);
+    g.write("bonds_built", static_cast<unsigned long>(bonds_built));
+    write_member(g, "bond_joint", bonds, &JointBond::joint);
+    write_member(g, "bond_a", bonds, &JointBond::a);
+    write_member(g, "bond_b", bonds, &JointBond::b);
+    write_member(g, "bond_length", bonds, &JointBond::length);
+    write_member(g, "bond_intact", bonds, &JointBond::intact);
+    std::vector<double> normals;
+    for (const auto &b : bonds)
+      normals.insert(normals.end(), {b.n[0], b.n[1]});
+    g.write("bond_normal", normals);
+    g.write("dissipated_friction", dissipated_friction);
+    g.write("dissipated_impact", dissipated_impact);
+    g.write("dissipated_joint", dissipated_joint);
+    g.write("dissipated_damping", dissipated_damping);
+    const auto &o = largest_overlap_;
+    g.write(
+      "largest_overlap",
+      std::vector<double>{o.a, double(o.owner), double(o.other), o.x, o.y});
+  }
+
+  void
+  PotentialContactForce::load(const CheckpointGroup &g)
+  {
+    search_.load(g.group("search"));
+    read_member(g, "key_owner", keys, &Key::owner);
+    read_member(g, "key_cell", keys, &Key::cell);
+    read_member(g, "key_group", keys, &Key::group);
+    g.read("key_begin", key_begin);
+    read_member(g, "history_T", history, &History::T);
+    read_member(g, "history_a_max", history, &History::a_max);
+    read_member(g, "history_k", history, &History::k);
+    auto &jp = joint_points_;
+    read_member(g, "joint_point_joint", jp, &JointPoint::joint);
+    read_member(g, "joint_point_owner", jp, &JointPoint::owner);
+    read_member(g, "joint_point_cell", jp, &JointPoint::cell);
+    read_member(g, "joint_point_a", jp, &JointPoint::a);
+    read_member(g, "joint_point_b", jp, &JointPoint::b);
+    read_member(g, "joint_point_length", jp, &JointPoint::length);
+    read_member(g, "joint_point_slip", jp, &JointPoint::slip);
+    read_member(g, "joint_point_shear", jp, &JointPoint::shear);
+    read_member(g, "joint_point_normal", jp, &JointPoint::normal);
+    read_member(g, "joint_point_in_contact", jp, &JointPoint::in_contact);
+    read_member(g, "joint_point_touched", jp, &JointPoint::touched);
+    g.read("bonds_built", bonds_built);
+    read_member(g, "bond_joint", bonds, &JointBond::joint);
+    read_member(g, "bond_a", bonds, &JointBond::a);
+    read_member(g, "bond_b", bonds, &JointBond::b);
+    read_member(g, "bond_length", bonds, &JointBond::length);
+    read_member(g, "bond_intact", bonds, &JointBond::intact);
+    std::vector<double> normals;
+    g.read("bond_normal", normals);
+    if (normals.size() != 2 * bonds.size() || history.size() != keys.size() ||
+        key_begin.size() != (keys.empty() ? key_begin.size() : keys.size() + 1))
+      throw InputError(g.file() + ": bad contact state in the checkpoint");
+    for (std::size_t k = 0; k < bonds.size(); ++k)
+      {
+        bonds[k].n[0] = normals[2 * k];
+        bonds[k].n[1] = normals[2 * k + 1];
+      }
+    for (const auto &p : jp)
+      if (p.joint >= joints.size())
+        throw InputError(g.file() + ": the checkpoint has joints that the "
+                                    "scene does not have");
+    g.read("dissipated_friction", dissipated_friction);
+    g.read("dissipated_impact", dissipated_impact);
+    g.read("dissipated_joint", dissipated_joint);
+    g.read("dissipated_damping", dissipated_damping);
+    std::vector<double> o;
+    g.read("largest_overlap", o);
+    if (o.size() == 5)
+      largest_overlap_ = {o[0], unsigned(o[1]), unsigned(o[2]), o[3], o[4]};
+    // Per-triangle arrays and the contact keys follow from the restored
+    // search at the next step (the keys come out as saved, with their
+    // histories).
+    prepared_for = static_cast<unsigned long>(-1);
+    keys_for     = static_cast<unsigned long>(-1);
+    pending.assign(keys.size(), Pending());
   }
 } // namespace fdem

@@ -3,6 +3,7 @@
 #include <fdem/core/parallel.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
+#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <cmath>
@@ -476,5 +477,17 @@ namespace fdem
     for (const auto &blk : blocks_)
       n += blk.n_cells();
     return n;
+  }
+
+  void
+  ContinuumForces::save(const CheckpointGroup &g) const
+  {
+    g.write("viscous_dissipation", viscous_dissipation);
+  }
+
+  void
+  ContinuumForces::load(const CheckpointGroup &g)
+  {
+    g.read("viscous_dissipation", viscous_dissipation);
   }
 } // namespace fdem

@@ -99,13 +99,26 @@ namespace fdem
     write_file_atomically(directory + "/cracks.pvd", pvd.str());
   }
 
-  FragmentLog::FragmentLog(const std::string &file)
-      : out(file)
+  void
+  CrackWriter::restore(
+    const std::vector<std::pair<double, std::string>> &old_records)
+  {
+    records = old_records;
+    if (records.empty())
+      return;
+    std::ostringstream pvd;
+    dealii::DataOutBase::write_pvd_record(pvd, records);
+    write_file_atomically(directory + "/cracks.pvd", pvd.str());
+  }
+
+  FragmentLog::FragmentLog(const std::string &file, const bool append)
+      : out(file, append ? std::ios::app : std::ios::out)
   {
     if (!out)
       throw InputError(file + ": cannot write the fragment CSV");
-    out << "time,step,fragments,largest_mass,median_mass,smallest_mass,"
-           "n_above_50pct,n_10_to_50pct,n_1_to_10pct,n_below_1pct\n";
+    if (!append)
+      out << "time,step,fragments,largest_mass,median_mass,smallest_mass,"
+             "n_above_50pct,n_10_to_50pct,n_1_to_10pct,n_below_1pct\n";
   }
 
   void

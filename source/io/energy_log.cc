@@ -5,8 +5,9 @@
 
 namespace fdem
 {
-  EnergyLog::EnergyLog(const std::string &file)
-      : out(file)
+  EnergyLog::EnergyLog(const std::string &file, const bool append)
+      : out(file, append ? std::ios::app : std::ios::out)
+      , header_written(append)
   {
     if (!out)
       throw InputError(file + ": cannot write the energy CSV");

@@ -37,6 +37,18 @@ namespace fdem
   }
 
   void
+  SnapshotWriter::restore(
+    const std::vector<std::pair<double, std::string>> &old_records)
+  {
+    records = old_records;
+    if (records.empty())
+      return;
+    std::ostringstream pvd;
+    dealii::DataOutBase::write_pvd_record(pvd, records);
+    write_file_atomically(directory + "/solution.pvd", pvd.str());
+  }
+
+  void
   SnapshotWriter::write(const NodalState                &s,
                         const std::vector<const Body *> &bodies,
                         const ContinuumForces           &continuum,

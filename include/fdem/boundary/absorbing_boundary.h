@@ -59,6 +59,12 @@ namespace fdem
     void
     add_damping_dissipation(double energy) override;
 
+    // The absorbed energy and the incident wave's work so far.
+    void
+    save(const CheckpointGroup &g) const override;
+    void
+    load(const CheckpointGroup &g) override;
+
     // Whether any face was added.
     bool
     empty() const

@@ -10,6 +10,8 @@
 
 namespace fdem
 {
+  class CheckpointGroup;
+
   // Prescribed motion of nodes: fixed (both components at rest), roller (the
   // component along a normal at rest) and prescribed velocity components
   // given as expressions of t, x, y or as time histories (records, with
@@ -96,6 +98,11 @@ namespace fdem
     {
       return work_;
     }
+    // Checkpoints: the reactions' work.
+    void
+    save(const CheckpointGroup &g) const;
+    void
+    load(const CheckpointGroup &g);
 
     struct Entry
     {

@@ -9,6 +9,8 @@
 
 namespace fdem
 {
+  class CheckpointGroup;
+
   // One line of the energy balance: its name (a CSV column), its value [J/m]
   // and what kind of term it is. The balance is
   //   kinetic + sum(stored) + sum(dissipated) - sum(work) = constant.
@@ -113,6 +115,20 @@ namespace fdem
     virtual void
     probes(const NodalState &,
            std::vector<std::pair<std::string, double>> &) const
+    {
+    }
+
+    // Checkpoints (include/fdem/io/checkpoint.h): writes the state that
+    // this effect carries from step to step (damage, contact histories,
+    // dissipated energies) into its own group, and reads it back into a
+    // contributor set up from the same scene, so that the run continues as
+    // if it had not stopped. The default: no state.
+    virtual void
+    save(const CheckpointGroup &) const
+    {
+    }
+    virtual void
+    load(const CheckpointGroup &)
     {
     }
   };

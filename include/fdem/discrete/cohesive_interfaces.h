@@ -110,6 +110,14 @@ namespace fdem
     void
     series(std::vector<std::pair<std::string, double>> &values) const override;
 
+    // Per interface: state, damage history, last committed point states,
+    // dissipated energies, cracks; the lists (active, damaged, broken, in
+    // their order) and the topology version.
+    void
+    save(const CheckpointGroup &g) const override;
+    void
+    load(const CheckpointGroup &g) override;
+
     unsigned int
     n_interfaces() const
     {

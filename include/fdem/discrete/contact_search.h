@@ -12,6 +12,7 @@
 namespace fdem
 {
   class Body;
+  class CheckpointGroup;
 
   // Broad phase of the contact search in linear time: the triangles on the
   // surfaces of bodies, fragments and rigid walls are binned on a uniform
@@ -153,6 +154,14 @@ namespace fdem
     {
       return version_;
     }
+
+    // Checkpoints: the triangles (their order depends on when cracks
+    // opened), the candidate list and the positions it was built at, so
+    // that a restarted run rebuilds it at the same steps.
+    void
+    save(const CheckpointGroup &g) const;
+    void
+    load(const CheckpointGroup &g);
 
   private:
     void

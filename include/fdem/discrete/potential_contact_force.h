@@ -93,6 +93,13 @@ namespace fdem
     probes(const NodalState                            &s,
            std::vector<std::pair<std::string, double>> &out) const override;
 
+    // The search (triangles, candidates), the contact keys and histories,
+    // the joint points and bonds, the dissipated energies.
+    void
+    save(const CheckpointGroup &g) const override;
+    void
+    load(const CheckpointGroup &g) override;
+
     // Figures of the last step, for tests and benchmarks.
     unsigned int
     n_active_pairs() const

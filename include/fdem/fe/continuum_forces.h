@@ -41,6 +41,12 @@ namespace fdem
     void
     energy(const NodalState &s, std::vector<EnergyTerm> &terms) const override;
 
+    // The viscous dissipation so far.
+    void
+    save(const CheckpointGroup &g) const override;
+    void
+    load(const CheckpointGroup &g) override;
+
     double
     damping_ratio_at(double omega) const override;
 

@@ -27,6 +27,15 @@ namespace fdem
     void
     write(const NodalState &s, const CohesiveInterfaces &interfaces);
 
+    // As SnapshotWriter::written() and restore().
+    const std::vector<std::pair<double, std::string>> &
+    written() const
+    {
+      return records;
+    }
+    void
+    restore(const std::vector<std::pair<double, std::string>> &records);
+
   private:
     std::string                                 directory;
     std::vector<std::pair<double, std::string>> records;
@@ -39,7 +48,8 @@ namespace fdem
   class FragmentLog
   {
   public:
-    explicit FragmentLog(const std::string &file);
+    // append: continue a file that has its header (a restart).
+    explicit FragmentLog(const std::string &file, bool append = false);
 
     void
     write(double                                  time,

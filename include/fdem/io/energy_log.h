@@ -17,7 +17,8 @@ namespace fdem
   class EnergyLog
   {
   public:
-    explicit EnergyLog(const std::string &file);
+    // append: continue a file that has its header (a restart).
+    explicit EnergyLog(const std::string &file, bool append = false);
     void
     write(double                                             time,
           unsigned long                                      step,

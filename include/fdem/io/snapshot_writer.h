@@ -39,6 +39,16 @@ namespace fdem
       return records.size();
     }
 
+    // The PVD records (time, PVTU file) so far; restore() takes those of a
+    // checkpoint (the numbering continues from them) and rewrites the PVD.
+    const std::vector<std::pair<double, std::string>> &
+    written() const
+    {
+      return records;
+    }
+    void
+    restore(const std::vector<std::pair<double, std::string>> &records);
+
   private:
     std::string                                 directory;
     std::vector<std::pair<double, std::string>> records;

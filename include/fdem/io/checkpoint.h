@@ -1,0 +1,174 @@
+#ifndef fdem_io_checkpoint_h
+#define fdem_io_checkpoint_h
+
+#include <fdem/scene/parameters.h>
+
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace fdem
+{
+  // A group of an HDF5 checkpoint file: named one-dimensional datasets of
+  // numbers, scalars (one-element datasets) and strings, and subgroups.
+  // A thin layer over the HDF5 C API, so that this header (included by
+  // every force contributor) needs neither hdf5.h nor deal.II. Reading a
+  // dataset that is not there, or of another length than expected, throws
+  // InputError naming the file and the dataset.
+  class CheckpointGroup
+  {
+  public:
+    CheckpointGroup(const CheckpointGroup &) = delete;
+    CheckpointGroup &
+    operator=(const CheckpointGroup &) = delete;
+    CheckpointGroup(CheckpointGroup &&other) noexcept;
+    ~CheckpointGroup();
+
+    // The subgroup of this name: created in a file being written, opened
+    // in a file being read.
+    CheckpointGroup
+    group(const std::string &name) const;
+
+    bool
+    exists(const std::string &name) const;
+
+    // T: double, int, unsigned int, unsigned char, unsigned long.
+    template <typename T>
+    void
+    write(const std::string &name, const std::vector<T> &values) const;
+    template <typename T>
+    void
+    read(const std::string &name, std::vector<T> &values) const;
+
+    void
+    write(const std::string &name, double value) const;
+    void
+    write(const std::string &name, unsigned long value) const;
+    void
+    write(const std::string &name, const std::string &value) const;
+    void
+    read(const std::string &name, double &value) const;
+    void
+    read(const std::string &name, unsigned long &value) const;
+    void
+    read(const std::string &name, unsigned int &value) const;
+    void
+    read(const std::string &name, bool &value) const;
+    void
+    read(const std::string &name, std::string &value) const;
+
+    // The file's path, for messages.
+    const std::string &
+    file() const
+    {
+      return path;
+    }
+
+  private:
+    friend class CheckpointFile;
+    CheckpointGroup(std::int64_t id, std::string path, std::string where);
+    void
+                 close();
+    std::int64_t id; // hid_t
+    std::string  path, where;
+  };
+
+  // One member of a vector of structs as a dataset (bool as unsigned
+  // char, enums as int), and back; reading resizes the vector to the
+  // dataset's length.
+  template <typename S, typename F>
+  void
+  write_member(const CheckpointGroup &g,
+               const std::string     &name,
+               const std::vector<S>  &v,
+               F S::*m)
+  {
+    using T = std::conditional_t<std::is_same_v<F, bool>,
+                                 unsigned char,
+                                 std::conditional_t<std::is_enum_v<F>, int, F>>;
+    std::vector<T> a(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i)
+      a[i] = static_cast<T>(v[i].*m);
+    g.write(name, a);
+  }
+  template <typename S, typename F>
+  void
+  read_member(const CheckpointGroup &g,
+              const std::string     &name,
+              std::vector<S>        &v,
+              F S::*m)
+  {
+    using T = std::conditional_t<std::is_same_v<F, bool>,
+                                 unsigned char,
+                                 std::conditional_t<std::is_enum_v<F>, int, F>>;
+    std::vector<T> a;
+    g.read(name, a);
+    v.resize(a.size());
+    for (std::size_t i = 0; i < v.size(); ++i)
+      v[i].*m = static_cast<F>(a[i]);
+  }
+
+  // An HDF5 checkpoint file. Written under path + ".tmp" and renamed onto
+  // path by commit(), so a killed run never leaves a truncated checkpoint
+  // (a file that is not committed is removed).
+  class CheckpointFile
+  {
+  public:
+    static CheckpointFile
+    create(const std::string &path);
+    static CheckpointFile
+    open(const std::string &path);
+    CheckpointFile(CheckpointFile &&other) noexcept;
+    ~CheckpointFile();
+
+    const CheckpointGroup &
+    root() const
+    {
+      return root_;
+    }
+    void
+    commit();
+
+  private:
+    CheckpointFile(std::int64_t id, const std::string &path, bool writing);
+    std::int64_t    id;
+    std::string     path;
+    bool            writing;
+    CheckpointGroup root_;
+  };
+
+  // A PVD record list (time, file name) as a group, and back.
+  void
+  write_records(const CheckpointGroup                             &g,
+                const std::vector<std::pair<double, std::string>> &records);
+  std::vector<std::pair<double, std::string>>
+  read_records(const CheckpointGroup &g);
+
+  // FNV-1a hash of a file's bytes (hexadecimal), for the mesh check of a
+  // restart; throws InputError if the file cannot be read.
+  std::string
+  file_hash(const std::string &path);
+
+  // The scene of a checkpoint: its stored parameters (every entry, as the
+  // run parsed them, include files resolved) read back against the stored
+  // folder of the scene file.
+  Parameters
+  checkpoint_parameters(const std::string &file);
+
+  // SIGINT and SIGTERM: the handlers only set a flag, which the run loop
+  // polls; it then writes a checkpoint and stops (fdem exits with 4). The
+  // handler is reset after the first signal, so a second one stops the
+  // process at once.
+  void
+  install_stop_handlers();
+  // The signal received (0: none).
+  int
+  stop_signal();
+  // What the handler does; also for tests.
+  void
+  request_stop(int signal);
+} // namespace fdem
+
+#endif

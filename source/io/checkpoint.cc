@@ -1,0 +1,446 @@
+#include <fdem/io/checkpoint.h>
+
+#include <hdf5.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fdem
+{
+  static_assert(sizeof(hid_t) == sizeof(std::int64_t),
+                "hid_t must fit the id of CheckpointGroup");
+
+  namespace
+  {
+    template <typename T>
+    hid_t
+    h5_type();
+    template <>
+    hid_t
+    h5_type<double>()
+    {
+      return H5T_NATIVE_DOUBLE;
+    }
+    template <>
+    hid_t
+    h5_type<int>()
+    {
+      return H5T_NATIVE_INT;
+    }
+    template <>
+    hid_t
+    h5_type<unsigned int>()
+    {
+      return H5T_NATIVE_UINT;
+    }
+    template <>
+    hid_t
+    h5_type<unsigned char>()
+    {
+      return H5T_NATIVE_UCHAR;
+    }
+    template <>
+    hid_t
+    h5_type<unsigned long>()
+    {
+      return H5T_NATIVE_ULONG;
+    }
+
+    // HDF5 prints its own error stack by default; we report ours.
+    void
+    quiet()
+    {
+      static const bool done =
+        (H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), true);
+      (void)done;
+    }
+
+    [[noreturn]] void
+    fail_write(const std::string &path, const std::string &what)
+    {
+      throw std::runtime_error(path + ": writing the checkpoint failed (" +
+                               what + "; disk full?)");
+    }
+  } // namespace
+
+  CheckpointGroup::CheckpointGroup(const std::int64_t id,
+                                   std::string        path,
+                                   std::string        where)
+      : id(id)
+      , path(std::move(path))
+      , where(std::move(where))
+  {
+  }
+
+  CheckpointGroup::CheckpointGroup(CheckpointGroup &&o) noexcept
+      : id(o.id)
+      , path(std::move(o.path))
+      , where(std::move(o.where))
+  {
+    o.id = -1;
+  }
+
+  CheckpointGroup::~CheckpointGroup()
+  {
+    close();
+  }
+
+  void
+  CheckpointGroup::close()
+  {
+    if (id >= 0)
+      H5Gclose(id);
+    id = -1;
+  }
+
+  CheckpointGroup
+  CheckpointGroup::group(const std::string &name) const
+  {
+    const std::string w = where + name + "/";
+    if (exists(name))
+      {
+        const hid_t g = H5Gopen2(id, name.c_str(), H5P_DEFAULT);
+        if (g < 0)
+          throw InputError(path + ": cannot open the group '" + w + "'");
+        return CheckpointGroup(g, path, w);
+      }
+    const hid_t g =
+      H5Gcreate2(id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0)
+      throw InputError(path + ": the checkpoint has no group '" + w +
+                       "' (written by another version of fdem?)");
+    return CheckpointGroup(g, path, w);
+  }
+
+  bool
+  CheckpointGroup::exists(const std::string &name) const
+  {
+    return H5Lexists(id, name.c_str(), H5P_DEFAULT) > 0;
+  }
+
+  template <typename T>
+  void
+  CheckpointGroup::write(const std::string &name, const std::vector<T> &v) const
+  {
+    const hsize_t n     = v.size();
+    const hid_t   space = H5Screate_simple(1, &n, nullptr);
+    const hid_t   set   = H5Dcreate2(id,
+                                 name.c_str(),
+                                 h5_type<T>(),
+                                 space,
+                                 H5P_DEFAULT,
+                                 H5P_DEFAULT,
+                                 H5P_DEFAULT);
+    herr_t        err   = set < 0 ? -1 : 0;
+    if (err >= 0 && n > 0)
+      err =
+        H5Dwrite(set, h5_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    if (set >= 0)
+      H5Dclose(set);
+    H5Sclose(space);
+    if (err < 0)
+      fail_write(path, "dataset " + where + name);
+  }
+
+  template <typename T>
+  void
+  CheckpointGroup::read(const std::string &name, std::vector<T> &v) const
+  {
+    if (!exists(name))
+      throw InputError(path + ": the checkpoint has no dataset '" + where +
+                       name + "' (written by another version of fdem?)");
+    const hid_t set   = H5Dopen2(id, name.c_str(), H5P_DEFAULT);
+    const hid_t space = set < 0 ? -1 : H5Dget_space(set);
+    hsize_t     n     = 0;
+    herr_t      err   = space < 0 ? -1 : 0;
+    if (err >= 0 && H5Sget_simple_extent_ndims(space) == 1)
+      H5Sget_simple_extent_dims(space, &n, nullptr);
+    v.resize(n);
+    if (err >= 0 && n > 0)
+      err = H5Dread(set, h5_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    if (space >= 0)
+      H5Sclose(space);
+    if (set >= 0)
+      H5Dclose(set);
+    if (err < 0)
+      throw InputError(path + ": cannot read the dataset '" + where + name +
+                       "' of the checkpoint");
+  }
+
+  template void
+  CheckpointGroup::write(const std::string &,
+                         const std::vector<double> &) const;
+  template void
+  CheckpointGroup::write(const std::string &, const std::vector<int> &) const;
+  template void
+  CheckpointGroup::write(const std::string &,
+                         const std::vector<unsigned int> &) const;
+  template void
+  CheckpointGroup::write(const std::string &,
+                         const std::vector<unsigned char> &) const;
+  template void
+  CheckpointGroup::write(const std::string &,
+                         const std::vector<unsigned long> &) const;
+  template void
+  CheckpointGroup::read(const std::string &, std::vector<double> &) const;
+  template void
+  CheckpointGroup::read(const std::string &, std::vector<int> &) const;
+  template void
+  CheckpointGroup::read(const std::string &, std::vector<unsigned int> &) const;
+  template void
+  CheckpointGroup::read(const std::string &,
+                        std::vector<unsigned char> &) const;
+  template void
+  CheckpointGroup::read(const std::string &,
+                        std::vector<unsigned long> &) const;
+
+  void
+  CheckpointGroup::write(const std::string &name, const double value) const
+  {
+    write(name, std::vector<double>{value});
+  }
+
+  void
+  CheckpointGroup::write(const std::string  &name,
+                         const unsigned long value) const
+  {
+    write(name, std::vector<unsigned long>{value});
+  }
+
+  void
+  CheckpointGroup::write(const std::string &name,
+                         const std::string &value) const
+  {
+    // Text as bytes: any length (0 too) and any content.
+    write(name, std::vector<unsigned char>(value.begin(), value.end()));
+  }
+
+  namespace
+  {
+    template <typename T>
+    T
+    read_one(const CheckpointGroup &g, const std::string &name)
+    {
+      std::vector<T> v;
+      g.read(name, v);
+      if (v.size() != 1)
+        throw InputError(g.file() + ": the dataset '" + name +
+                         "' of the checkpoint is not a scalar");
+      return v[0];
+    }
+  } // namespace
+
+  void
+  CheckpointGroup::read(const std::string &name, double &value) const
+  {
+    value = read_one<double>(*this, name);
+  }
+
+  void
+  CheckpointGroup::read(const std::string &name, unsigned long &value) const
+  {
+    value = read_one<unsigned long>(*this, name);
+  }
+
+  void
+  CheckpointGroup::read(const std::string &name, unsigned int &value) const
+  {
+    value = read_one<unsigned long>(*this, name);
+  }
+
+  void
+  CheckpointGroup::read(const std::string &name, bool &value) const
+  {
+    value = read_one<unsigned long>(*this, name) != 0;
+  }
+
+  void
+  CheckpointGroup::read(const std::string &name, std::string &value) const
+  {
+    std::vector<unsigned char> v;
+    read(name, v);
+    value.assign(v.begin(), v.end());
+  }
+
+  CheckpointFile::CheckpointFile(const std::int64_t id,
+                                 const std::string &path,
+                                 const bool         writing)
+      : id(id)
+      , path(path)
+      , writing(writing)
+      , root_(H5Gopen2(id, "/", H5P_DEFAULT), path, "/")
+  {
+  }
+
+  CheckpointFile::CheckpointFile(CheckpointFile &&o) noexcept
+      : id(o.id)
+      , path(std::move(o.path))
+      , writing(o.writing)
+      , root_(std::move(o.root_))
+  {
+    o.id = -1;
+  }
+
+  CheckpointFile::~CheckpointFile()
+  {
+    if (id < 0)
+      return;
+    root_.close();
+    H5Fclose(id);
+    if (writing)
+      std::remove((path + ".tmp").c_str());
+  }
+
+  CheckpointFile
+  CheckpointFile::create(const std::string &path)
+  {
+    quiet();
+    const std::string tmp = path + ".tmp";
+    const hid_t       f =
+      H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (f < 0)
+      throw std::runtime_error(tmp + ": cannot create the checkpoint file");
+    return CheckpointFile(f, path, true);
+  }
+
+  CheckpointFile
+  CheckpointFile::open(const std::string &path)
+  {
+    quiet();
+    if (!std::filesystem::exists(path))
+      throw InputError(path + ": no such checkpoint file");
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0)
+      throw InputError(path + ": not an HDF5 file (or unreadable)");
+    return CheckpointFile(f, path, false);
+  }
+
+  void
+  CheckpointFile::commit()
+  {
+    // Close everything before the rename: the file is complete on disk.
+    root_.close();
+    const herr_t err      = H5Fclose(id);
+    id                    = -1;
+    const std::string tmp = path + ".tmp";
+    if (err < 0)
+      {
+        std::remove(tmp.c_str());
+        fail_write(path, "closing the file");
+      }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw std::runtime_error(path +
+                               ": cannot rename the temporary checkpoint");
+  }
+
+  void
+  write_records(const CheckpointGroup                             &g,
+                const std::vector<std::pair<double, std::string>> &records)
+  {
+    std::vector<double> times;
+    std::string         names;
+    for (const auto &[t, name] : records)
+      {
+        times.push_back(t);
+        names += name + "\n";
+      }
+    g.write("times", times);
+    g.write("names", names);
+  }
+
+  std::vector<std::pair<double, std::string>>
+  read_records(const CheckpointGroup &g)
+  {
+    std::vector<double> times;
+    std::string         names;
+    g.read("times", times);
+    g.read("names", names);
+    std::vector<std::pair<double, std::string>> records;
+    std::istringstream                          in(names);
+    std::string                                 name;
+    for (const double t : times)
+      {
+        std::getline(in, name);
+        records.emplace_back(t, name);
+      }
+    return records;
+  }
+
+  std::string
+  file_hash(const std::string &path)
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+      throw InputError(path + ": cannot read the file");
+    std::uint64_t h = 1469598103934665603ull;
+    char          buf[65536];
+    while (in.read(buf, sizeof(buf)) || in.gcount() > 0)
+      {
+        for (std::streamsize i = 0; i < in.gcount(); ++i)
+          {
+            h ^= static_cast<unsigned char>(buf[i]);
+            h *= 1099511628211ull;
+          }
+        if (!in)
+          break;
+      }
+    char hex[17];
+    std::snprintf(hex,
+                  sizeof(hex),
+                  "%016llx",
+                  static_cast<unsigned long long>(h));
+    return hex;
+  }
+
+  Parameters
+  checkpoint_parameters(const std::string &file)
+  {
+    const auto  f = CheckpointFile::open(file);
+    const auto  g = f.root().group("scene");
+    std::string text, base_dir, name;
+    g.read("parameters", text);
+    g.read("base directory", base_dir);
+    g.read("scene file", name);
+    return Parameters::from_string(text,
+                                   base_dir,
+                                   file + " (scene " + name + ")");
+  }
+
+  namespace
+  {
+    volatile std::sig_atomic_t received_signal = 0;
+
+    extern "C" void
+    on_stop_signal(const int signal)
+    {
+      received_signal = signal;
+    }
+  } // namespace
+
+  void
+  install_stop_handlers()
+  {
+    struct sigaction sa = {};
+    sa.sa_handler       = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+  }
+
+  int
+  stop_signal()
+  {
+    return received_signal;
+  }
+
+  void
+  request_stop(const int signal)
+  {
+    received_signal = signal;
+  }
+} // namespace fdem
