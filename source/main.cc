@@ -5,16 +5,23 @@
 //   fdem --threads N scene.prm  use N threads (default 1, or FDEM_THREADS)
 //   fdem --overwrite scene.prm  write into the output folder of an earlier
 //                               run (otherwise refused)
+//   fdem --restart output/<scene>/checkpoint.h5 [scene.prm]
+//                               continue a run from its checkpoint (with
+//                               the checkpoint's scene, or scene.prm for a
+//                               later end time or other output settings)
 // Exit codes: 0 done, 1 bad input (or output folder in use), 2 other
-// failure, 3 stopped by a blow-up check (see doc/robustness.md).
+// failure, 3 stopped by a blow-up check, 4 stopped by SIGINT or SIGTERM
+// after writing a checkpoint (see doc/robustness.md).
 //   fdem --method M scene.prm   M = fdem (the default) or a classical method
 //                               of the scene's planar slide: lem,
 //                               pseudo-static, newmark
 #include <fdem/analysis/planar_block.h>
 #include <fdem/core/simulation.h>
+#include <fdem/io/checkpoint.h>
 #include <fdem/scene/classical_methods.h>
 #include <fdem/scene/parameters.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +35,8 @@ namespace
   {
     std::cerr << "usage: fdem [--threads N] [--overwrite] "
                  "[--method fdem|lem|pseudo-static|newmark] scene.prm\n"
+                 "       fdem [--threads N] --restart checkpoint.h5 "
+                 "[scene.prm]\n"
                  "       fdem --print-parameters | --describe-parameters\n";
   }
 
@@ -59,13 +68,47 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  // Runs the scene and reports; the exit code.
+  int
+  finish(fdem::Simulation &sim, const fdem::Parameters &prm)
+  {
+    const auto r = sim.run();
+    if (r.stop_signal != 0)
+      {
+        std::cerr << "fdem: stopped by "
+                  << (r.stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
+                  << " at t = " << r.time << " s (step " << r.steps
+                  << "); the state is in " << r.checkpoint
+                  << "; continue with: fdem --restart " << r.checkpoint << "\n";
+        return 4;
+      }
+    std::cout << "fdem: done: " << r.steps << " steps to t = " << r.time
+              << " s in " << r.wall_seconds << " s wall (" << r.ns_per_cell_step
+              << " ns per cell-step); energy balance "
+              << "error " << 100 * r.energy_error << " %\n"
+              << "fdem: output in " << prm.scene.output_directory << "/"
+              << prm.scene.name
+              << "/ (solution.pvd, energy.csv; with fracturable bodies "
+                 "also cracks.pvd, fragments.csv)\n";
+    if (!r.checkpoint.empty() && r.time < prm.time.end_time * (1 - 1e-9))
+      std::cout << "fdem: stopped at 'Time/Maximum number of steps' before "
+                   "the end time; continue with: fdem --restart "
+                << r.checkpoint << "\n";
+    if (!prm.output.test_output.empty())
+      write_test_output(prm.output.test_output, sim, r);
+    return 0;
+  }
+} // namespace
+
 int
 main(int argc, char **argv)
 {
   unsigned int threads = 1;
   if (const char *env = std::getenv("FDEM_THREADS"))
     threads = std::max(1, std::atoi(env));
-  std::string scene, method = "fdem";
+  std::string scene, method = "fdem", restart;
   bool        print = false, describe = false, overwrite = false;
   for (int i = 1; i < argc; ++i)
     {
@@ -80,6 +123,8 @@ main(int argc, char **argv)
         threads = std::max(1, std::atoi(argv[++i]));
       else if (a == "--method" && i + 1 < argc)
         method = argv[++i];
+      else if (a == "--restart" && i + 1 < argc)
+        restart = argv[++i];
       else if (a == "--help" || a == "-h")
         {
           usage();
@@ -100,13 +145,33 @@ main(int argc, char **argv)
       fdem::Parameters::print_all(std::cout, describe);
       return 0;
     }
-  if (scene.empty())
+  if (scene.empty() && restart.empty())
     {
       usage();
       return 1;
     }
   try
     {
+      if (!restart.empty())
+        {
+          // The scene of the checkpoint (or the one given), continued in
+          // the checkpoint's folder.
+          auto prm = scene.empty() ? fdem::checkpoint_parameters(restart) :
+                                     fdem::Parameters::from_file(scene);
+          const auto dir =
+            std::filesystem::absolute(restart).lexically_normal().parent_path();
+          prm.scene.output_directory = dir.parent_path().string();
+          prm.scene.name             = dir.filename().string();
+          if (prm.checkpoint.on_signal)
+            fdem::install_stop_handlers();
+          fdem::Simulation sim(prm);
+          sim.load_checkpoint(restart);
+          std::cout << "fdem: scene '" << prm.scene.name << "' restarted from "
+                    << restart << " at t = " << sim.state().time << " s (step "
+                    << sim.state().step << "), end time " << prm.time.end_time
+                    << " s\n";
+          return finish(sim, prm);
+        }
       auto prm = fdem::Parameters::from_file(scene);
       if (method != "fdem")
         {
@@ -143,6 +208,8 @@ main(int argc, char **argv)
                                "away, or run with --overwrite (or set "
                                "'Output/Overwrite = true' in " +
                                scene + ")");
+      if (prm.checkpoint.on_signal)
+        fdem::install_stop_handlers();
       fdem::Simulation sim(prm);
       sim.initialize();
       std::cout << "fdem: scene '" << prm.scene.name << "': " << sim.n_bodies()
@@ -152,17 +219,7 @@ main(int argc, char **argv)
                 << "fdem: time step " << sim.time_step() << " s (stable limit "
                 << sim.stable_time_step() << " s), end time "
                 << prm.time.end_time << " s\n";
-      const auto r = sim.run();
-      std::cout << "fdem: done: " << r.steps << " steps to t = " << r.time
-                << " s in " << r.wall_seconds << " s wall ("
-                << r.ns_per_cell_step << " ns per cell-step); energy balance "
-                << "error " << 100 * r.energy_error << " %\n"
-                << "fdem: output in " << prm.scene.output_directory << "/"
-                << prm.scene.name
-                << "/ (solution.pvd, energy.csv; with fracturable bodies "
-                   "also cracks.pvd, fragments.csv)\n";
-      if (!prm.output.test_output.empty())
-        write_test_output(prm.output.test_output, sim, r);
+      return finish(sim, prm);
     }
   catch (const fdem::RunError &e)
     {

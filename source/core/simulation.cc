@@ -14,6 +14,7 @@
 #include <fdem/fe/continuum_forces.h>
 #include <fdem/fe/geostatic_solver.h>
 #include <fdem/fe/gravity.h>
+#include <fdem/io/checkpoint.h>
 #include <fdem/io/crack_writer.h>
 #include <fdem/io/energy_log.h>
 #include <fdem/io/snapshot_writer.h>
@@ -208,6 +209,19 @@ namespace fdem
     double              energy_floor = 0;
     std::vector<double> x_start, y_start;
     bool                initialized = false;
+
+    // What run() has written, kept so that a checkpoint holds it and a
+    // restarted run continues the files (see save_checkpoint()).
+    struct RunOutput
+    {
+      bool          resumed  = false; // loaded from a checkpoint of run()
+      double        next_vtu = 0, next_csv = 0;
+      unsigned long steps = 0;
+      std::vector<std::pair<double, std::string>> snapshots, cracks, joints;
+      std::vector<std::string>   files; // CSV series and their sizes [B]
+      std::vector<unsigned long> sizes;
+    } run_output;
+    bool in_run = false;
 
     explicit Impl(const Parameters &p);
     void
@@ -1005,10 +1019,24 @@ namespace fdem
     std::vector<const Body *> bodies;
     for (const auto &b : m.bodies)
       bodies.push_back(b.get());
+    // A restart continues the files of the checkpoint: rows written after
+    // it are cut off, the PVD collections end at its last snapshot.
+    auto      &ro      = m.run_output;
+    const bool resumed = ro.resumed;
+    if (resumed)
+      for (std::size_t k = 0; k < ro.files.size(); ++k)
+        {
+          const std::string f = dir + "/" + ro.files[k];
+          if (!std::filesystem::exists(f))
+            throw InputError(f + ": missing; a restart continues the files "
+                                 "of the run in the checkpoint's folder");
+          std::filesystem::resize_file(f, ro.sizes[k]);
+        }
+    m.in_run = true;
     SnapshotWriter      snapshots(dir);
     CrackWriter         crack_writer(dir);
-    EnergyLog           energy_log(dir + "/energy.csv");
-    FragmentLog         fragment_log(dir + "/fragments.csv");
+    EnergyLog           energy_log(dir + "/energy.csv", resumed);
+    FragmentLog         fragment_log(dir + "/fragments.csv", resumed);
     std::vector<double> body_masses;
     for (unsigned int b = 0; b < m.bodies.size(); ++b)
       body_masses.push_back(lumped_mass(b));
@@ -1034,6 +1062,8 @@ namespace fdem
       const auto values = probes();
       if (values.empty())
         return;
+      if (!series_log.is_open() && resumed)
+        series_log.open(dir + "/joints.csv", std::ios::app);
       if (!series_log.is_open())
         {
           series_log.open(dir + "/joints.csv");
@@ -1075,16 +1105,33 @@ namespace fdem
         crack_writer.write(s, m.interfaces);
       write_joints();
     };
-    if (op.write_vtu)
-      write_snapshot();
-    write_energy();
-    write_series();
+    if (resumed)
+      {
+        snapshots.restore(ro.snapshots);
+        crack_writer.restore(ro.cracks);
+        joint_records = ro.joints;
+        if (!joint_records.empty())
+          {
+            std::ostringstream pvd;
+            dealii::DataOutBase::write_pvd_record(pvd, joint_records);
+            write_file_atomically(dir + "/joints.pvd", pvd.str());
+          }
+      }
+    else
+      {
+        if (op.write_vtu)
+          write_snapshot();
+        write_energy();
+        write_series();
+      }
 
     // Probes: velocity and acceleration of the nearest nodes at the integer
     // time level t_n between the two half steps kept by the last step,
     // v(t_n) = (v(n-1/2) + v(n+1/2))/2, a(t_n) = (v(n+1/2) - v(n-1/2))/dt.
     std::ofstream probes;
-    if (!m.probe_nodes.empty())
+    if (!m.probe_nodes.empty() && resumed)
+      probes.open(dir + "/probes.csv", std::ios::app);
+    else if (!m.probe_nodes.empty())
       {
         probes.open(dir + "/probes.csv");
         if (!probes)
@@ -1122,6 +1169,29 @@ namespace fdem
     auto          last_print = t0;
     const double  eps        = 1e-9 * m.dt;
     unsigned long n          = 0;
+    if (resumed)
+      {
+        next_vtu = ro.next_vtu;
+        next_csv = ro.next_csv;
+        n        = ro.steps;
+      }
+    const unsigned long n_first = n;
+    // Checkpoints: every so many steps or minutes, on a signal, and when
+    // the step limit stops the run before its end time.
+    const auto &cp              = m.prm.checkpoint;
+    auto        last_checkpoint = t0;
+    RunSummary  r;
+    auto        write_checkpoint = [&]() {
+      ro.next_vtu  = next_vtu;
+      ro.next_csv  = next_csv;
+      ro.steps     = n;
+      ro.snapshots = snapshots.written();
+      ro.cracks    = crack_writer.written();
+      ro.joints    = joint_records;
+      r.checkpoint = checkpoint_file();
+      save_checkpoint(r.checkpoint);
+      last_checkpoint = std::chrono::steady_clock::now();
+    };
     while (s.time < t_end - eps && n < max_steps)
       {
         const double t_next = s.time + m.dt;
@@ -1133,7 +1203,9 @@ namespace fdem
           op.write_vtu && (s.time >= next_vtu - eps || s.time >= t_end - eps);
         // The checks run before any output, so that the files hold only
         // states that passed them.
-        if (csv_due || vtu_due || n % m.prm.time.check_interval == 0)
+        const bool checked =
+          csv_due || vtu_due || n % m.prm.time.check_interval == 0;
+        if (checked)
           check_health();
         if (csv_due)
           {
@@ -1149,6 +1221,20 @@ namespace fdem
             while (next_vtu <= s.time + eps)
               next_vtu += op.vtu_interval > 0 ? op.vtu_interval : t_end;
           }
+        r.stop_signal = cp.on_signal ? stop_signal() : 0;
+        if (r.stop_signal != 0 ||
+            (cp.step_interval > 0 && n % cp.step_interval == 0) ||
+            (cp.wall_time_interval > 0 && (n & 15) == 0 &&
+             std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                           last_checkpoint)
+                 .count() >= 60 * cp.wall_time_interval))
+          {
+            if (!checked)
+              check_health();
+            write_checkpoint();
+            if (r.stop_signal != 0)
+              break;
+          }
         if (op.progress && (n & 255) == 0)
           {
             const auto now = std::chrono::steady_clock::now();
@@ -1157,7 +1243,7 @@ namespace fdem
                 last_print = now;
                 const double w =
                   std::chrono::duration<double>(now - t0).count();
-                const double sps = n / w;
+                const double sps = (n - n_first) / w;
                 const double eta = (t_end - s.time) / m.dt / sps;
                 std::fprintf(stderr,
                              "\rt = %.4g / %.4g s, step %lu, %.0f steps/s, "
@@ -1170,13 +1256,15 @@ namespace fdem
               }
           }
       }
+    if (n >= max_steps && s.time < t_end - eps && r.stop_signal == 0)
+      write_checkpoint();
+    m.in_run = false;
     const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
         .count();
     if (op.progress)
       std::fprintf(stderr, "\n");
 
-    RunSummary r;
     r.steps            = s.step;
     r.time             = s.time;
     r.time_step        = m.dt;
@@ -1184,8 +1272,9 @@ namespace fdem
     r.wall_seconds     = wall;
     r.n_cells          = m.continuum.n_cells();
     r.n_nodes          = s.n_nodes();
-    r.ns_per_cell_step = n > 0 ? 1e9 * wall / (double(n) * r.n_cells) : 0;
-    r.energy_error     = energy_balance_error();
+    r.ns_per_cell_step =
+      n > n_first ? 1e9 * wall / (double(n - n_first) * r.n_cells) : 0;
+    r.energy_error = energy_balance_error();
     return r;
   }
 
@@ -1335,6 +1424,182 @@ namespace fdem
   {
     impl->fragments.update(impl->interfaces);
     return impl->fragments;
+  }
+
+  std::string
+  Simulation::checkpoint_file() const
+  {
+    return impl->output_directory() + "/checkpoint.h5";
+  }
+
+  // The layout of a checkpoint: /scene (the parameters, the folder of the
+  // scene file, the mesh hash, sizes), /state (the nodal arrays, time,
+  // step), /simulation (time step, energy balance reference, start
+  // positions), /output (what run() has written), /constraints and
+  // /contributors/<name> (each contributor's save()).
+  void
+  Simulation::save_checkpoint(const std::string &file)
+  {
+    auto       &m = *impl;
+    const auto &s = m.s;
+    auto        f = CheckpointFile::create(file);
+    {
+      const auto g = f.root().group("scene");
+      g.write("format", 1ul);
+      g.write("parameters", m.prm.text);
+      g.write("scene file", m.prm.file);
+      g.write(
+        "base directory",
+        std::filesystem::absolute(m.prm.base_dir).lexically_normal().string());
+      g.write("mesh hash", file_hash(m.prm.resolve(m.prm.scene.mesh_file)));
+      g.write("n_nodes", static_cast<unsigned long>(s.n_nodes()));
+      std::vector<unsigned int> seeds;
+      for (const auto &b : m.prm.bodies)
+        seeds.push_back(b.fracture.seed);
+      g.write("random seeds", seeds);
+    }
+    {
+      const auto g = f.root().group("state");
+      g.write("time", s.time);
+      g.write("step", s.step);
+      g.write("x", s.x);
+      g.write("y", s.y);
+      g.write("vx", s.vx);
+      g.write("vy", s.vy);
+      g.write("fx", s.fx);
+      g.write("fy", s.fy);
+    }
+    {
+      const auto g = f.root().group("simulation");
+      g.write("time step", m.dt);
+      g.write("stable time step", m.dt_stable);
+      g.write("energy0", m.energy0);
+      g.write("energy scale", m.energy_scale);
+      g.write("x_start", m.x_start);
+      g.write("y_start", m.y_start);
+    }
+    {
+      // The CSV series are appended row by row and flushed: their sizes
+      // now are where a restart continues them.
+      auto &ro = m.run_output;
+      ro.files.clear();
+      ro.sizes.clear();
+      if (m.in_run)
+        for (const char *name :
+             {"energy.csv", "fragments.csv", "joints.csv", "probes.csv"})
+          {
+            const std::string path = m.output_directory() + "/" + name;
+            std::error_code   ec;
+            const auto        size = std::filesystem::file_size(path, ec);
+            if (!ec)
+              {
+                ro.files.push_back(name);
+                ro.sizes.push_back(size);
+              }
+          }
+      const auto g = f.root().group("output");
+      g.write("written by run", static_cast<unsigned long>(m.in_run));
+      g.write("next vtu", ro.next_vtu);
+      g.write("next csv", ro.next_csv);
+      g.write("steps", ro.steps);
+      std::string files;
+      for (const auto &name : ro.files)
+        files += name + "\n";
+      g.write("csv files", files);
+      g.write("csv sizes", ro.sizes);
+      write_records(g.group("snapshots"), ro.snapshots);
+      write_records(g.group("cracks"), ro.cracks);
+      write_records(g.group("joints"), ro.joints);
+    }
+    m.constraints.save(f.root().group("constraints"));
+    const auto g = f.root().group("contributors");
+    for (const auto *c : m.integrator.contributors)
+      c->save(g.group(c->name()));
+    f.commit();
+  }
+
+  void
+  Simulation::load_checkpoint(const std::string &file)
+  {
+    auto      &m = *impl;
+    auto      &s = m.s;
+    const auto f = CheckpointFile::open(file);
+    {
+      const auto    g = f.root().group("scene");
+      std::string   hash;
+      unsigned long n = 0;
+      g.read("mesh hash", hash);
+      g.read("n_nodes", n);
+      const std::string mesh = m.prm.resolve(m.prm.scene.mesh_file);
+      const std::string now  = file_hash(mesh);
+      if (hash != now)
+        throw InputError(
+          file + ": the mesh file " + mesh +
+          " has changed since the checkpoint was written (hash " + hash +
+          ", now " + now + "); a restart needs the mesh of the run");
+      if (n != s.n_nodes())
+        throw InputError(file + ": the checkpoint has " + std::to_string(n) +
+                         " nodes, the scene " + std::to_string(s.n_nodes()));
+    }
+    {
+      const auto g = f.root().group("state");
+      g.read("time", s.time);
+      g.read("step", s.step);
+      g.read("x", s.x);
+      g.read("y", s.y);
+      g.read("vx", s.vx);
+      g.read("vy", s.vy);
+      g.read("fx", s.fx);
+      g.read("fy", s.fy);
+    }
+    {
+      const auto g = f.root().group("simulation");
+      g.read("time step", m.dt);
+      g.read("stable time step", m.dt_stable);
+      g.read("energy0", m.energy0);
+      g.read("energy scale", m.energy_scale);
+      g.read("x_start", m.x_start);
+      g.read("y_start", m.y_start);
+    }
+    {
+      auto      &ro = m.run_output;
+      const auto g  = f.root().group("output");
+      g.read("written by run", ro.resumed);
+      g.read("next vtu", ro.next_vtu);
+      g.read("next csv", ro.next_csv);
+      g.read("steps", ro.steps);
+      std::string files;
+      g.read("csv files", files);
+      g.read("csv sizes", ro.sizes);
+      ro.files.clear();
+      std::istringstream in(files);
+      for (std::string name; std::getline(in, name);)
+        ro.files.push_back(name);
+      if (ro.files.size() != ro.sizes.size())
+        throw InputError(file + ": bad list of output files");
+      ro.snapshots = read_records(g.group("snapshots"));
+      ro.cracks    = read_records(g.group("cracks"));
+      ro.joints    = read_records(g.group("joints"));
+    }
+    m.constraints.load(f.root().group("constraints"));
+    const auto g = f.root().group("contributors");
+    for (auto *c : m.integrator.contributors)
+      {
+        if (!g.exists(c->name()))
+          throw InputError(file + ": the checkpoint has no state of the " +
+                           c->name() + " of this scene (set up differently?)");
+        c->load(g.group(c->name()));
+      }
+    for (const auto *v :
+         {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &m.x_start, &m.y_start})
+      if (v->size() != s.n_nodes())
+        throw InputError(file + ": the nodal arrays of the checkpoint do "
+                                "not match the scene");
+    // The free surfaces of the cracks come with the contact search's
+    // state; fragments follow from the broken interfaces when asked.
+    m.crack_topology = m.interfaces.topology_version();
+    m.integrator.forget_level();
+    m.initialized = true;
   }
 
   struct Session::Impl

@@ -700,6 +700,43 @@ namespace fdem
   }
 
   void
+  CheckpointParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    prm.declare_entry("Wall time interval",
+                      "10",
+                      Double(0),
+                      "Wall-clock time between checkpoints [min]: the whole "
+                      "state goes to <Output directory>/<Name>/checkpoint.h5 "
+                      "(HDF5, replaced atomically), from which "
+                      "'fdem --restart' continues the run; 0: off.");
+    prm.declare_entry("Step interval",
+                      "0",
+                      Integer(0),
+                      "Time steps between checkpoints [-]; 0: off. A run "
+                      "stopped by 'Time/Maximum number of steps' before its "
+                      "end time always writes one.");
+    prm.declare_entry("On signal",
+                      "true",
+                      Bool(),
+                      "On SIGINT (Ctrl-C) or SIGTERM, finish the step, write "
+                      "a checkpoint and stop with exit code 4; a second "
+                      "signal stops at once. If false, a signal stops the "
+                      "run at once without a checkpoint.");
+    prm.leave_subsection();
+  }
+
+  void
+  CheckpointParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    wall_time_interval = prm.get_double("Wall time interval");
+    step_interval      = prm.get_integer("Step interval");
+    on_signal          = prm.get_bool("On signal");
+    prm.leave_subsection();
+  }
+
+  void
   ClassicalMethodsParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Classical methods");
@@ -813,6 +850,7 @@ namespace fdem
       ProbeParameters::declare(prm);
       InitialStateParameters::declare(prm);
       OutputParameters::declare(prm);
+      CheckpointParameters::declare(prm);
       ContactParameters::declare(prm, contact);
       ClassicalMethodsParameters::declare(prm);
     }
@@ -904,6 +942,7 @@ namespace fdem
         p.probes.parse(prm);
         p.initial_state.parse(prm);
         p.output.parse(prm);
+        p.checkpoint.parse(prm);
         p.classical.parse(prm);
         // An acceleration expression is sampled up to the end time.
         for (auto &b : p.boundaries)
@@ -912,6 +951,9 @@ namespace fdem
         for (auto &g : p.seismic_source.ground_motion)
           g.spec.end_time = p.time.end_time;
         p.contact.parse(prm, contact_names);
+        std::ostringstream all;
+        prm.print_parameters(all, ParameterHandler::ShortPRM);
+        p.text = all.str();
       }
     catch (const InputError &e)
       {

@@ -40,6 +40,11 @@ namespace fdem
     double        energy_error     = 0; // relative, see energy_balance_error()
     unsigned int  n_cells          = 0;
     unsigned int  n_nodes          = 0;
+    // The run stopped on this signal (SIGINT, SIGTERM) after writing a
+    // checkpoint; 0 otherwise.
+    int stop_signal = 0;
+    // The last checkpoint the run wrote (empty: none).
+    std::string checkpoint;
   };
 
   // A scene set up from its parameters and run: bodies (deal.II meshes and
@@ -70,6 +75,22 @@ namespace fdem
     // Advances n steps without output (for tests and tools).
     void
     advance(unsigned long n_steps);
+
+    // Checkpoint and restart (doc/robustness.md, "Restarts"). The whole
+    // state (nodal arrays, time and step, time step, energy balance,
+    // every contributor's history, the run's output counters) goes to an
+    // HDF5 file, written under a temporary name and renamed.
+    void
+    save_checkpoint(const std::string &file);
+    // Takes the state of a checkpoint in place of initialize(), in a
+    // Simulation set up from the checkpoint's scene; throws InputError if
+    // the mesh file changed or the scene does not match. run() then
+    // continues the checkpoint's output files.
+    void
+    load_checkpoint(const std::string &file);
+    // <Output directory>/<Name>/checkpoint.h5, where run() writes them.
+    std::string
+    checkpoint_file() const;
 
     const Parameters &
     parameters() const;

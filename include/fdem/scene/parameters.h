@@ -229,6 +229,19 @@ namespace fdem
     parse(dealii::ParameterHandler &prm);
   };
 
+  // Subsection 'Checkpoint': when the run writes its whole state to
+  // <Output directory>/<Name>/checkpoint.h5 (doc/robustness.md, "Restarts").
+  struct CheckpointParameters
+  {
+    double        wall_time_interval; // [min], 0: off
+    unsigned long step_interval;      // 0: off
+    bool          on_signal;
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm);
+  };
+
   // Subsection 'Classical methods': the planar slide as the limit
   // equilibrium, pseudo-static and Newmark analyses see it (doc/
   // classical_methods.md); the joint strength comes from the named joint.
@@ -253,6 +266,9 @@ namespace fdem
   {
     std::string file;     // the scene file, or "<string>"
     std::string base_dir; // relative paths in the scene are resolved here
+    // Every entry as parsed (deal.II's ShortPRM format, include files
+    // resolved): what a checkpoint stores to rebuild the scene.
+    std::string text;
 
     SceneParameters                 scene;
     TimeParameters                  time;
@@ -262,6 +278,7 @@ namespace fdem
     ProbeParameters                 probes;
     InitialStateParameters          initial_state;
     OutputParameters                output;
+    CheckpointParameters            checkpoint;
     ContactParameters               contact;
     ClassicalMethodsParameters      classical;
 
