@@ -1033,6 +1033,14 @@ namespace fdem
           std::filesystem::resize_file(f, ro.sizes[k]);
         }
     m.in_run = true;
+    struct InRun
+    {
+      bool &flag;
+      ~InRun()
+      {
+        flag = false;
+      }
+    } in_run{m.in_run};
     SnapshotWriter      snapshots(dir);
     CrackWriter         crack_writer(dir);
     EnergyLog           energy_log(dir + "/energy.csv", resumed);
@@ -1258,7 +1266,6 @@ namespace fdem
       }
     if (n >= max_steps && s.time < t_end - eps && r.stop_signal == 0)
       write_checkpoint();
-    m.in_run = false;
     const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
         .count();

@@ -8,8 +8,10 @@
 // slips must agree, and the largest difference is printed (expected
 // exactly 0: the same operations on the same numbers). Executable: a run
 // stopped by its step limit, and one stopped by SIGTERM, each restarted
-// with `fdem --restart`, write the same CSV files as the uninterrupted run,
-// byte for byte; a changed mesh is refused with exit code 1.
+// with `fdem --restart`, write the same CSV files as the uninterrupted run
+// (which itself writes a checkpoint every few milliseconds of wall time, to
+// show that writing them changes nothing), byte for byte; a changed mesh is
+// refused with exit code 1.
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/potential_contact_force.h>
@@ -213,7 +215,13 @@ main(int argc, char **argv)
   const double      t_end = 0.012;
   const std::string time =
     "subsection Time\n set End time = " + std::to_string(t_end) + "\nend\n";
-  fdem_test::write_text("whole.prm", scene("whole", time));
+  // The uninterrupted run writes a checkpoint every 16 steps (a wall time
+  // interval of 6 ms): writing them must not change it.
+  fdem_test::write_text(
+    "whole.prm",
+    scene("whole",
+          time +
+            "subsection Checkpoint\n set Wall time interval = 1e-4\nend\n"));
   fdem_test::write_text(
     "part.prm",
     scene("part",
@@ -222,6 +230,8 @@ main(int argc, char **argv)
             "\nend\n"));
   fdem_test::write_text("signal.prm", scene("signal", time));
   log.check_true("fdem whole.prm: exit code 0", run_fdem("whole.prm") == 0);
+  log.check_true("the wall time interval left a checkpoint",
+                 std::ifstream("results/whole/checkpoint.h5").good());
   log.check_true("fdem part.prm (step limit): exit code 0",
                  run_fdem("part.prm") == 0);
   log.check_true("the step limit left a checkpoint",
