@@ -222,6 +222,8 @@ namespace fdem
       std::vector<unsigned long> sizes;
     } run_output;
     bool in_run = false;
+    // Of the mesh file as read at set-up, for the restart check.
+    std::string mesh_hash;
 
     explicit Impl(const Parameters &p);
     void
@@ -257,6 +259,7 @@ namespace fdem
   {
     const std::string mesh_file = prm.resolve(prm.scene.mesh_file);
     mesh                        = SceneMesh::read(mesh_file);
+    mesh_hash                   = file_hash(mesh_file);
 
     // Every physical surface must be a body with a material, and every
     // body must be a physical surface.
@@ -1458,7 +1461,7 @@ namespace fdem
       g.write(
         "base directory",
         std::filesystem::absolute(m.prm.base_dir).lexically_normal().string());
-      g.write("mesh hash", file_hash(m.prm.resolve(m.prm.scene.mesh_file)));
+      g.write("mesh hash", m.mesh_hash);
       g.write("n_nodes", static_cast<unsigned long>(s.n_nodes()));
       std::vector<unsigned int> seeds;
       for (const auto &b : m.prm.bodies)
@@ -1537,8 +1540,8 @@ namespace fdem
       unsigned long n = 0;
       g.read("mesh hash", hash);
       g.read("n_nodes", n);
-      const std::string mesh = m.prm.resolve(m.prm.scene.mesh_file);
-      const std::string now  = file_hash(mesh);
+      const std::string  mesh = m.prm.resolve(m.prm.scene.mesh_file);
+      const std::string &now  = m.mesh_hash;
       if (hash != now)
         throw InputError(
           file + ": the mesh file " + mesh +
