@@ -1,6 +1,7 @@
 // Checkpoint and restart give the run that did not stop. A scene with
 // fracture, contact and a joint: a fracturable bar thrown onto a slab that
-// slides on a joint over a fixed base (the bar cracks on impact, its
+// slides on a joint over a base with an absorbing bottom
+// (Lysmer-Kuhlemeyer dashpots; the bar cracks on impact, its
 // fragments and the slab touch, the joint slips). Library: 2n steps in one
 // go against n steps, a checkpoint, a fresh Simulation built from the
 // checkpoint's stored parameters, and n more steps; every nodal position,
@@ -55,7 +56,7 @@ namespace
              "  set Strength scatter = weibull\n  set Random seed = 7\n "
              "end\n") +
            "subsection Boundaries\n set Names = base_bottom\nend\n"
-           "subsection Boundary base_bottom\n set Type = fixed\nend\n"
+           "subsection Boundary base_bottom\n set Type = absorbing\nend\n"
            "subsection Initial state\n set Static solve = false\nend\n"
            "subsection Contact\n set Penalty factor = 1\n"
            " set Friction angle = 30\n set Unloading exponent = 1.5\nend\n"
