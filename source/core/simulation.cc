@@ -1522,9 +1522,11 @@ namespace fdem
       write_records(g.group("joints"), ro.joints);
     }
     m.constraints.save(f.root().group("constraints"));
-    const auto g = f.root().group("contributors");
-    for (const auto *c : m.integrator.contributors)
-      c->save(g.group(c->name()));
+    {
+      const auto g = f.root().group("contributors");
+      for (const auto *c : m.integrator.contributors)
+        c->save(g.group(c->name()));
+    }
     f.commit();
   }
 

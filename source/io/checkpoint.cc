@@ -300,8 +300,12 @@ namespace fdem
   {
     quiet();
     const std::string tmp = path + ".tmp";
-    const hid_t       f =
-      H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    // Closing the file closes what is still open in it, so that the file is
+    // complete on disk before commit() renames it.
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
+    const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
     if (f < 0)
       throw std::runtime_error(tmp + ": cannot create the checkpoint file");
     return CheckpointFile(f, path, true);
