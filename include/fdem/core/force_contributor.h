@@ -122,7 +122,9 @@ namespace fdem
     // this effect carries from step to step (damage, contact histories,
     // dissipated energies) into its own group, and reads it back into a
     // contributor set up from the same scene, so that the run continues as
-    // if it had not stopped. The default: no state.
+    // if it had not stopped. A restart does not run the initial state
+    // (Simulation::initialize()), so what that leaves here is state too.
+    // The default: no state.
     virtual void
     save(const CheckpointGroup &) const
     {
