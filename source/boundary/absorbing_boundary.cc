@@ -4,6 +4,7 @@
 #include <fdem/boundary/absorbing_boundary.h>
 #include <fdem/core/parallel.h>
 #include <fdem/fe/body.h>
+#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <array>
@@ -216,5 +217,31 @@ namespace fdem
   AbsorbingBoundary::add_damping_dissipation(const double energy)
   {
     absorbed += energy;
+  }
+
+  void
+  AbsorbingBoundary::save(const CheckpointGroup &g) const
+  {
+    g.write("absorbed", absorbed);
+    g.write("incident_work", incident_work);
+    // The static loads come from the initial state, which a restart does
+    // not run again.
+    g.write("load_node", load_node);
+    g.write("load_fx", load_fx);
+    g.write("load_fy", load_fy);
+    g.write("load_x0", load_x0);
+    g.write("load_y0", load_y0);
+  }
+
+  void
+  AbsorbingBoundary::load(const CheckpointGroup &g)
+  {
+    g.read("absorbed", absorbed);
+    g.read("incident_work", incident_work);
+    g.read("load_node", load_node);
+    g.read("load_fx", load_fx);
+    g.read("load_fy", load_fy);
+    g.read("load_x0", load_x0);
+    g.read("load_y0", load_y0);
   }
 } // namespace fdem

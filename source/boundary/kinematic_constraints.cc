@@ -1,10 +1,10 @@
 #include <deal.II/base/function_parser.h>
 
 #include <fdem/boundary/kinematic_constraints.h>
-
-#include <algorithm>
+#include <fdem/io/checkpoint.h>
 #include <fdem/scene/parameters.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -363,5 +363,17 @@ namespace fdem
       }
     zero_constrained(ux, uy);
     follow_constrained(ux, uy);
+  }
+
+  void
+  KinematicConstraints::save(const CheckpointGroup &g) const
+  {
+    g.write("work", work_);
+  }
+
+  void
+  KinematicConstraints::load(const CheckpointGroup &g)
+  {
+    g.read("work", work_);
   }
 } // namespace fdem
