@@ -319,7 +319,17 @@ namespace fdem
       const unsigned int a0 = nd[0], a1 = nd[1], b0 = nd[2], b1 = nd[3];
       double             tx = 0.5 * (x[a1] + x[b1] - x[a0] - x[b0]);
       double             ty = 0.5 * (y[a1] + y[b1] - y[a0] - y[b0]);
-      const double       il = 1. / std::sqrt(tx * tx + ty * ty);
+      // When the two edges have turned against each other (a hinge at an
+      // end that still holds, the other end broken) the mid-line shrinks to
+      // nothing and has no direction: take the edge of cell a then, which
+      // an element that is not inverted always has.
+      const double ex = x[a1] - x[a0], ey = y[a1] - y[a0];
+      if (tx * tx + ty * ty < 1e-2 * (ex * ex + ey * ey))
+        {
+          tx = ex;
+          ty = ey;
+        }
+      const double il = 1. / std::sqrt(tx * tx + ty * ty);
       tx *= il;
       ty *= il;
       k.tx             = tx;
