@@ -181,6 +181,19 @@ namespace fdem
               }
         }
     }
+    // Contact group of each cell of a body: its fragment named by the
+    // fragment's first cell. Fragment ids shift when a fragment splits;
+    // this name stays with the part that keeps the first cell, so the
+    // contact histories (friction springs, impact law) of that part survive.
+    std::vector<unsigned int>
+    contact_groups(const std::vector<unsigned int> &cell_fragment)
+    {
+      std::map<unsigned int, unsigned int> first;
+      std::vector<unsigned int>            group(cell_fragment.size());
+      for (unsigned int c = 0; c < cell_fragment.size(); ++c)
+        group[c] = first.emplace(cell_fragment[c], c).first->second;
+      return group;
+    }
   } // namespace
 
   struct Simulation::Impl
@@ -512,8 +525,15 @@ namespace fdem
     const auto &cp = prm.contact;
     auto       &cs = contact.search();
     cs.set_n_nodes(s.n_nodes());
+    // A fracturable body drawn as separate blocks starts as one fragment
+    // per block, and the blocks touch each other through contact.
     for (const auto &b : bodies)
-      cs.add_body(*b);
+      cs.add_triangles(
+        cs.body_triangles(*b,
+                          {},
+                          b->discontinuous ?
+                            contact_groups(fragments.cell_fragments(b->index)) :
+                            std::vector<unsigned int>()));
 
     // Mean and largest free edge of the bodies' surfaces.
     double       sum = 0, longest = 0;
@@ -720,9 +740,10 @@ namespace fdem
       if (b->discontinuous && !broken[b->index].empty())
         contact.search().set_triangles(
           b->index,
-          contact.search().body_triangles(*b,
-                                          broken[b->index],
-                                          fragments.cell_fragments(b->index)));
+          contact.search().body_triangles(
+            *b,
+            broken[b->index],
+            contact_groups(fragments.cell_fragments(b->index))));
   }
 
   void
