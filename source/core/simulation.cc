@@ -1031,8 +1031,20 @@ namespace fdem
     EnergyLog           energy_log(dir + "/energy.csv");
     FragmentLog         fragment_log(dir + "/fragments.csv");
     std::vector<double> body_masses;
+    std::vector<bool>   fracturable;
     for (unsigned int b = 0; b < m.bodies.size(); ++b)
-      body_masses.push_back(lumped_mass(b));
+      {
+        body_masses.push_back(lumped_mass(b));
+        fracturable.push_back(m.bodies[b]->discontinuous);
+      }
+    TrajectoryLog            trajectory_log(dir + "/trajectories.csv");
+    double                   moving_kinetic = 0;
+    std::vector<std::string> wall_names;
+    for (const auto &w : m.prm.contact.walls)
+      wall_names.push_back(w.name);
+    std::unique_ptr<WallLog> wall_log;
+    if (m.prm.contact.enabled && !wall_names.empty())
+      wall_log = std::make_unique<WallLog>(dir + "/walls.csv", wall_names);
 
     const double t_end        = m.prm.time.end_time;
     const auto   max_steps    = m.prm.time.max_steps;
@@ -1046,7 +1058,31 @@ namespace fdem
       energy_log.write(
         s.time, s.step, m.integrator.kinetic_energy(s), terms, err, series);
       m.fragments.update(m.interfaces);
-      fragment_log.write(s.time, s.step, m.fragments.compute(s), body_masses);
+      const auto fragments = m.fragments.compute(s);
+      // The moving mass of a run-out: the fracturable bodies, if any.
+      moving_kinetic = 0;
+      bool any       = false;
+      for (const auto &f : fragments)
+        if (fracturable[f.body])
+          {
+            moving_kinetic += f.kinetic;
+            any = true;
+          }
+      if (!any)
+        moving_kinetic = m.integrator.kinetic_energy(s);
+      fragment_log.write(s.time, s.step, fragments, body_masses);
+      trajectory_log.write(s.time, fragments, fracturable);
+      if (wall_log)
+        {
+          std::vector<std::array<double, 5>> loads;
+          for (unsigned int w = 0; w < wall_names.size(); ++w)
+            {
+              const auto &l = m.contact.wall_loads()[m.bodies.size() + w];
+              loads.push_back(
+                {{l.fx, l.fy, l.impulse_x, l.impulse_y, l.energy}});
+            }
+          wall_log->write(s.time, loads);
+        }
     };
     // Series of the contributors that have them (joint slip and stresses)
     // in joints.csv.
@@ -1137,13 +1173,15 @@ namespace fdem
       probes << row << "\n" << std::flush;
     };
 
-    double        next_vtu   = op.vtu_interval > 0 ? op.vtu_interval : t_end;
-    double        next_csv   = op.csv_interval;
-    const auto    t0         = std::chrono::steady_clock::now();
-    auto          last_print = t0;
-    const double  eps        = 1e-9 * m.dt;
-    unsigned long n          = 0;
-    while (s.time < t_end - eps && n < max_steps)
+    double        next_vtu     = op.vtu_interval > 0 ? op.vtu_interval : t_end;
+    double        next_csv     = op.csv_interval;
+    const auto    t0           = std::chrono::steady_clock::now();
+    auto          last_print   = t0;
+    const double  eps          = 1e-9 * m.dt;
+    unsigned long n            = 0;
+    double        peak_kinetic = 0;
+    bool          settled      = false;
+    while (s.time < t_end - eps && n < max_steps && !settled)
       {
         const double t_next = s.time + m.dt;
         const bool csv_due = op.csv_interval == 0 || t_next >= next_csv - eps ||
@@ -1161,10 +1199,16 @@ namespace fdem
             write_energy();
             write_probes();
             write_series();
+            // The run-out is over once the motion has died down.
+            peak_kinetic = std::max(peak_kinetic, moving_kinetic);
+            settled =
+              m.prm.time.stop_kinetic_fraction > 0 &&
+              s.time >= m.prm.time.earliest_stop &&
+              moving_kinetic < m.prm.time.stop_kinetic_fraction * peak_kinetic;
             while (next_csv <= s.time + eps)
               next_csv += op.csv_interval > 0 ? op.csv_interval : m.dt;
           }
-        if (vtu_due)
+        if (vtu_due || (settled && op.write_vtu))
           {
             write_snapshot();
             while (next_vtu <= s.time + eps)

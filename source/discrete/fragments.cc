@@ -66,6 +66,7 @@ namespace fdem
     node_fragment_.assign(n_nodes, invalid);
     fragment_body.clear();
     fragment_cells.clear();
+    fragment_parent.clear();
     n_fragments_ = 0;
     for (unsigned int b = 0; b < n_bodies; ++b)
       {
@@ -79,6 +80,8 @@ namespace fdem
                 id_of_root[r] = n_fragments_++;
                 fragment_body.push_back(b);
                 fragment_cells.push_back(0);
+                fragment_parent.push_back(built ? initial_fragment[b][c] :
+                                                  n_fragments_ - 1);
               }
             cf[c] = id_of_root[r];
             ++fragment_cells[cf[c]];
@@ -86,6 +89,8 @@ namespace fdem
               node_fragment_[body_first_node[b] + k] = cf[c];
           }
       }
+    if (!built)
+      initial_fragment = cell_fragment;
     version = interfaces.topology_version();
     built   = true;
     return true;
@@ -96,7 +101,16 @@ namespace fdem
   {
     std::vector<Fragment> f(n_fragments_);
     for (unsigned int k = 0; k < n_fragments_; ++k)
-      f[k] = {fragment_body[k], fragment_cells[k], 0, 0, 0, 0, 0};
+      f[k] = {fragment_body[k],
+              fragment_cells[k],
+              0,
+              0,
+              0,
+              0,
+              0,
+              0,
+              0,
+              fragment_parent[k]};
     for (unsigned int i = 0; i < node_fragment_.size(); ++i)
       {
         const unsigned int k = node_fragment_[i];
@@ -117,6 +131,21 @@ namespace fdem
           g.vx /= g.mass;
           g.vy /= g.mass;
         }
+    std::vector<double> inertia(n_fragments_, 0);
+    for (unsigned int i = 0; i < node_fragment_.size(); ++i)
+      {
+        const unsigned int k = node_fragment_[i];
+        if (k >= n_fragments_)
+          continue;
+        const double rx = s.x[i] - f[k].x, ry = s.y[i] - f[k].y;
+        f[k].omega +=
+          s.mass[i] * (rx * (s.vy[i] - f[k].vy) - ry * (s.vx[i] - f[k].vx));
+        inertia[k] += s.mass[i] * (rx * rx + ry * ry);
+        f[k].kinetic +=
+          0.5 * s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
+      }
+    for (unsigned int k = 0; k < n_fragments_; ++k)
+      f[k].omega = inertia[k] > 0 ? f[k].omega / inertia[k] : 0;
     return f;
   }
 } // namespace fdem

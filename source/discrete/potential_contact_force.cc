@@ -268,6 +268,7 @@ namespace fdem
   {
     n_owners = n;
     laws.assign(n * n, Law());
+    wall_loads_.assign(n, WallLoad());
   }
 
   void
@@ -478,6 +479,7 @@ namespace fdem
     for (auto &c : contact_chunks)
       {
         c.adds.clear();
+        c.wall_adds.clear();
         c.removed.clear();
         c.levers.clear();
         c.active_pairs = 0;
@@ -650,10 +652,21 @@ namespace fdem
             {
               const auto  &tt = tris[r.target];
               const double om = r.w / wsum;
+              // A pair with a wall: its forces on the body are kept for
+              // what the wall receives.
+              const int  wall = tt.rigid ? int(tt.owner) :
+                                tc.rigid ? int(tc.owner) :
+                                           -1;
+              const auto add_w =
+                [&](const unsigned int p, const double gx, const double gy) {
+                  add(out, p, gx, gy);
+                  if (wall >= 0 && p < nn)
+                    out.wall_adds.push_back({p, unsigned(wall), gx, gy});
+                };
               for (unsigned int i = 0; i < 6; ++i)
                 {
                   const unsigned int p = i < 3 ? tc.point[i] : tt.point[i - 3];
-                  add(out, p, scale * r.f[i][0], scale * r.f[i][1]);
+                  add_w(p, scale * r.f[i][0], scale * r.f[i][1]);
                   if (scale < 1 && p < nn)
                     out.removed.push_back(
                       {p,
@@ -665,8 +678,8 @@ namespace fdem
               const double gy = om * (T * ty + damping * ny);
               for (unsigned int i = 0; i < 3; ++i)
                 {
-                  add(out, tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
-                  add(out, tt.point[i], -r.bt[i] * gx, -r.bt[i] * gy);
+                  add_w(tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
+                  add_w(tt.point[i], -r.bt[i] * gx, -r.bt[i] * gy);
                   if (tc.point[i] < nn)
                     out.levers.push_back({tc.point[i], om * r.bc[i]});
                   if (tt.point[i] < nn)
@@ -679,8 +692,12 @@ namespace fdem
     parallel::for_range(keys.size(), contacts);
 
     double *fx = s.fx.data(), *fy = s.fy.data();
+    wall_adds.clear();
     for (auto &c : contact_chunks)
       {
+        wall_adds.insert(wall_adds.end(),
+                         c.wall_adds.begin(),
+                         c.wall_adds.end());
         if (c.overlap.a > largest_overlap_.a)
           largest_overlap_ = c.overlap;
         for (const auto &a : c.adds)
@@ -751,6 +768,23 @@ namespace fdem
       }
     for (const auto &[p, g] : removed)
       dissipated_impact += (g[0] * s.vx[p] + g[1] * s.vy[p]) * last_dt;
+    // The wall takes the opposite of its contacts' forces on the bodies,
+    // and the work they do on the bodies with the new half-step velocities.
+    for (auto &w : wall_loads_)
+      w.fx = w.fy = 0;
+    for (const auto &a : wall_adds)
+      {
+        auto &w = wall_loads_[a.wall];
+        w.fx -= a.gx;
+        w.fy -= a.gy;
+        w.energy -= (a.gx * s.vx[a.node] + a.gy * s.vy[a.node]) * last_dt;
+      }
+    for (auto &w : wall_loads_)
+      {
+        w.impulse_x += w.fx * last_dt;
+        w.impulse_y += w.fy * last_dt;
+        w.peak_force = std::max(w.peak_force, std::hypot(w.fx, w.fy));
+      }
     // A bond whose tensile stress reached the strength breaks; its elastic
     // energy is released.
     for (auto &bd : bonds)

@@ -146,4 +146,72 @@ namespace fdem
                   classes[3]);
     out << buf << std::flush;
   }
+
+  TrajectoryLog::TrajectoryLog(const std::string &file)
+      : out(file)
+  {
+    if (!out)
+      throw InputError(file + ": cannot write the trajectory CSV");
+    out << "time,fragment,mass,cx,cy,vx,vy,omega,kinetic,parent\n";
+  }
+
+  void
+  TrajectoryLog::write(const double                            time,
+                       const std::vector<Fragments::Fragment> &fragments,
+                       const std::vector<bool>                &body_fracturable)
+  {
+    std::string rows;
+    char        buf[256];
+    for (unsigned int k = 0; k < fragments.size(); ++k)
+      {
+        const auto &f = fragments[k];
+        if (!body_fracturable[f.body])
+          continue;
+        std::snprintf(buf,
+                      sizeof(buf),
+                      "%.6f,%u,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u\n",
+                      time,
+                      k,
+                      f.mass,
+                      f.x,
+                      f.y,
+                      f.vx,
+                      f.vy,
+                      f.omega,
+                      f.kinetic,
+                      f.parent);
+        rows += buf;
+      }
+    out << rows << std::flush;
+  }
+
+  WallLog::WallLog(const std::string              &file,
+                   const std::vector<std::string> &walls)
+      : out(file)
+  {
+    if (!out)
+      throw InputError(file + ": cannot write the wall CSV");
+    out << "time";
+    for (const auto &w : walls)
+      for (const char *c :
+           {"_fx", "_fy", "_impulse_x", "_impulse_y", "_energy"})
+        out << "," << w << c;
+    out << "\n";
+  }
+
+  void
+  WallLog::write(const double                              time,
+                 const std::vector<std::array<double, 5>> &loads)
+  {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.9g", time);
+    std::string row = buf;
+    for (const auto &l : loads)
+      for (const double v : l)
+        {
+          std::snprintf(buf, sizeof(buf), ",%.9g", v);
+          row += buf;
+        }
+    out << row << "\n" << std::flush;
+  }
 } // namespace fdem

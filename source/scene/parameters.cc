@@ -237,6 +237,22 @@ namespace fdem
                       "The run stops if a contact's normalised overlap (mean "
                       "penetration over the contact edge length) exceeds "
                       "this; 0 turns the check off [-].");
+    prm.declare_entry("Stop below kinetic energy",
+                      "0",
+                      Double(0, 1),
+                      "The run stops (before the end time) once the kinetic "
+                      "energy at a CSV output is below this fraction of the "
+                      "largest kinetic energy so far, but not before "
+                      "'Earliest stop'; 0 turns it off. The kinetic energy "
+                      "is that of the fracturable bodies (the falling mass "
+                      "of a rock fall) if the scene has any, else of all "
+                      "bodies [-].");
+    prm.declare_entry("Earliest stop",
+                      "0",
+                      Double(0),
+                      "Simulated time before which 'Stop below kinetic "
+                      "energy' does not stop the run (e.g. the end of the "
+                      "shaking) [s].");
     prm.leave_subsection();
   }
 
@@ -251,6 +267,9 @@ namespace fdem
     check_interval   = prm.get_integer("Check interval");
     energy_tolerance = prm.get_double("Energy tolerance");
     overlap_limit    = prm.get_double("Overlap limit");
+
+    stop_kinetic_fraction = prm.get_double("Stop below kinetic energy");
+    earliest_stop         = prm.get_double("Earliest stop");
     prm.leave_subsection();
   }
 

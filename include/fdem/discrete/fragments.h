@@ -56,6 +56,15 @@ namespace fdem
       double       mass;   // per unit thickness [kg/m]
       double       x, y;   // centroid [m]
       double       vx, vy; // velocity of the centroid [m/s]
+      // Angular velocity about the centroid [rad/s], counter-clockwise:
+      // angular momentum over moment of inertia of the lumped masses.
+      double omega;
+      // Kinetic energy of its nodes [J/m] (translation, rotation and
+      // vibration).
+      double kinetic;
+      // The fragment at the first build (a block of a body drawn as
+      // separate blocks) that holds this fragment's first cell.
+      unsigned int parent;
     };
 
     // Mass, centroid and velocity of every fragment at state s (from the
@@ -74,6 +83,8 @@ namespace fdem
     std::vector<std::vector<unsigned int>> cell_fragment;
     std::vector<unsigned int>              node_fragment_;
     std::vector<unsigned int>              fragment_body, fragment_cells;
+    std::vector<unsigned int>              fragment_parent;
+    std::vector<std::vector<unsigned int>> initial_fragment;
     unsigned int                           n_fragments_ = 0;
     unsigned int                           version      = 0;
     bool                                   built        = false;

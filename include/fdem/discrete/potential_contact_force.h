@@ -139,6 +139,25 @@ namespace fdem
       return seconds_search;
     }
 
+    // What a rigid wall receives from the bodies in contact with it: the
+    // force of the last step [N/m], its impulse since the start [N s/m] and
+    // the work the bodies have done on it [J/m] (the energy their contacts
+    // with it took: elastic while pressed, then what the impact law and
+    // friction dissipated), and the largest force magnitude so far.
+    struct WallLoad
+    {
+      double fx = 0, fy = 0;
+      double impulse_x = 0, impulse_y = 0;
+      double energy     = 0;
+      double peak_force = 0;
+    };
+    // Per owner (only walls, owners of rigid triangles, are filled).
+    const std::vector<WallLoad> &
+    wall_loads() const
+    {
+      return wall_loads_;
+    }
+
     struct JointState
     {
       std::string                                     name;
@@ -266,9 +285,18 @@ namespace fdem
       unsigned int node;
       double       gx, gy;
     };
+    struct WallAdd
+    {
+      unsigned int node, wall;
+      double       gx, gy;
+    };
+    // Forces of wall contacts on body nodes this step.
+    std::vector<WallAdd>  wall_adds;
+    std::vector<WallLoad> wall_loads_;
     struct ContactChunk
     {
       std::vector<NodalAdd>                                       adds;
+      std::vector<WallAdd>                                        wall_adds;
       std::vector<std::pair<unsigned int, std::array<double, 2>>> removed;
       std::vector<std::pair<unsigned int, double>>                levers;
       unsigned int active_pairs = 0;

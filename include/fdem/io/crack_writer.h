@@ -4,6 +4,7 @@
 #include <fdem/core/nodal_state.h>
 #include <fdem/discrete/fragments.h>
 
+#include <array>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -46,6 +47,41 @@ namespace fdem
           unsigned long                           step,
           const std::vector<Fragments::Fragment> &fragments,
           const std::vector<double>              &body_mass);
+
+  private:
+    std::ofstream out;
+  };
+
+  // Per-fragment trajectories as CSV (trajectories.csv): one row per
+  // fragment of a fracturable body and output time: time, fragment id,
+  // mass [kg/m], centroid cx, cy [m], velocity vx, vy [m/s], angular
+  // velocity omega [rad/s], kinetic energy [J/m] and the parent (the fragment
+  // at the start, i.e. the block it came from). Fragment ids change when a
+  // fragment splits; the parent does not.
+  class TrajectoryLog
+  {
+  public:
+    explicit TrajectoryLog(const std::string &file);
+
+    void
+    write(double                                  time,
+          const std::vector<Fragments::Fragment> &fragments,
+          const std::vector<bool>                &body_fracturable);
+
+  private:
+    std::ofstream out;
+  };
+
+  // What the rigid walls receive, as CSV (walls.csv): per wall the force
+  // fx, fy [N/m], its impulse since the start [N s/m] and the work the
+  // bodies did on it [J/m].
+  class WallLog
+  {
+  public:
+    WallLog(const std::string &file, const std::vector<std::string> &walls);
+
+    void
+    write(double time, const std::vector<std::array<double, 5>> &loads);
 
   private:
     std::ofstream out;

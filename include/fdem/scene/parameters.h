@@ -54,6 +54,10 @@ namespace fdem
     unsigned int check_interval;
     double       energy_tolerance;
     double       overlap_limit;
+    // Run-out end: stop once the kinetic energy is below this fraction of
+    // its peak, after the earliest stop time (0: off).
+    double stop_kinetic_fraction;
+    double earliest_stop;
     static void
     declare(dealii::ParameterHandler &prm);
     void
