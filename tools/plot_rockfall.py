@@ -2,7 +2,7 @@
 """Design quantities and charts of a rock fall run (prm/rockfall.prm).
 
 Usage:
-  /usr/bin/python3 tools/plot_rockfall.py RUN_DIR [FIG_DIR [PREFIX]]
+  /usr/bin/python3 tools/plot_rockfall.py RUN_DIR [FIG_DIR [PREFIX [T_MAX]]]
 
 Reads RUN_DIR/energy.csv, trajectories.csv, walls.csv and writes to FIG_DIR
 (default RUN_DIR): PREFIX_kinetic.png (kinetic energy of the boulders and
@@ -10,7 +10,8 @@ their fragments vs time, paper Fig. 12), PREFIX_trajectories.png (centroid
 paths over the slope outline), PREFIX_wall.png (force on the wall and the
 energy it took vs time), PREFIX_fragments.png (final fragment size
 distribution and mass vs distance from the toe), and PREFIX_design.csv
-(quantity, value, unit). Prints the table and, per boulder, how it moved.
+(quantity, value, unit). Prints the table. T_MAX: use the series only up to
+that time (e.g. while the energy balance still closes).
 
   /usr/bin/python3 tools/plot_rockfall.py --motion RUN_DIR T0 T1
 
@@ -116,8 +117,10 @@ def main():
     run = sys.argv[1]
     fig = sys.argv[2] if len(sys.argv) > 2 else run
     pre = sys.argv[3] if len(sys.argv) > 3 else "rockfall"
+    t_max = float(sys.argv[4]) if len(sys.argv) > 4 else float("inf")
     os.makedirs(fig, exist_ok=True)
     by_time, times = read_trajectories(os.path.join(run, "trajectories.csv"))
+    times = [t for t in times if t <= t_max + 1e-9]
     design = []
 
     # 1. Kinetic energy of the falling mass (all boulder fragments).
@@ -132,7 +135,8 @@ def main():
     plt.plot(times, [k / 1e3 for k in ke], lw=1)
     plt.xlabel("time [s]")
     plt.ylabel("kinetic energy of the boulders [kJ/m]")
-    plt.title("Rock fall: total kinetic energy (cf. paper Fig. 12)")
+    plt.title("Rock fall: total kinetic energy (cf. paper Fig. 12)" +
+              ("" if math.isinf(t_max) else ", to t = %g s" % t_max))
     plt.grid(alpha=0.3)
     plt.tight_layout()
     plt.savefig(os.path.join(fig, pre + "_kinetic.png"), dpi=120)
@@ -197,6 +201,8 @@ def main():
     wpath = os.path.join(run, "walls.csv")
     if os.path.exists(wpath):
         w = read_csv(wpath)
+        n = sum(1 for x in w["time"] if x <= t_max + 1e-9)
+        w = {k: v[:n] for k, v in w.items()}
         t = w["time"]
         F = [math.hypot(a, b) for a, b in zip(w["wall_fx"], w["wall_fy"])]
         iF = max(range(len(F)), key=lambda i: F[i])
@@ -252,7 +258,8 @@ def main():
 
     # Energy balance of the run.
     e = read_csv(os.path.join(run, "energy.csv"))
-    design.append(("largest energy balance error", max(e["balance_error"]), "-"))
+    err = [b for x, b in zip(e["time"], e["balance_error"]) if x <= t_max + 1e-9]
+    design.append(("largest energy balance error", max(err), "-"))
 
     with open(os.path.join(fig, pre + "_design.csv"), "w") as f:
         f.write("quantity,value,unit\n")
