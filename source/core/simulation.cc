@@ -738,12 +738,23 @@ namespace fdem
       }
     for (const auto &b : bodies)
       if (b->discontinuous && !broken[b->index].empty())
-        contact.search().set_triangles(
-          b->index,
-          contact.search().body_triangles(
-            *b,
-            broken[b->index],
-            contact_groups(fragments.cell_fragments(b->index))));
+        {
+          auto groups  = contact_groups(fragments.cell_fragments(b->index));
+          const auto n = groups.size();
+          for (const auto &cell : b->triangulation.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              {
+                unsigned int va = cell->face(f)->vertex_index(0);
+                unsigned int vb = cell->face(f)->vertex_index(1);
+                if (broken[b->index].count(
+                      {std::min(va, vb), std::max(va, vb)}))
+                  groups[cell->active_cell_index()] =
+                    n + cell->active_cell_index();
+              }
+          contact.search().set_triangles(
+            b->index,
+            contact.search().body_triangles(*b, broken[b->index], groups));
+        }
   }
 
   void
