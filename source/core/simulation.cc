@@ -182,6 +182,19 @@ namespace fdem
               }
         }
     }
+    // Contact group of each cell of a body: its fragment named by the
+    // fragment's first cell. Fragment ids shift when a fragment splits;
+    // this name stays with the part that keeps the first cell, so the
+    // contact histories (friction springs, impact law) of that part survive.
+    std::vector<unsigned int>
+    contact_groups(const std::vector<unsigned int> &cell_fragment)
+    {
+      std::map<unsigned int, unsigned int> first;
+      std::vector<unsigned int>            group(cell_fragment.size());
+      for (unsigned int c = 0; c < cell_fragment.size(); ++c)
+        group[c] = first.emplace(cell_fragment[c], c).first->second;
+      return group;
+    }
   } // namespace
 
   struct Simulation::Impl
@@ -534,8 +547,15 @@ namespace fdem
     const auto &cp = prm.contact;
     auto       &cs = contact.search();
     cs.set_n_nodes(s.n_nodes());
+    // A fracturable body drawn as separate blocks starts as one fragment
+    // per block, and the blocks touch each other through contact.
     for (const auto &b : bodies)
-      cs.add_body(*b);
+      cs.add_triangles(
+        cs.body_triangles(*b,
+                          {},
+                          b->discontinuous ?
+                            contact_groups(fragments.cell_fragments(b->index)) :
+                            std::vector<unsigned int>()));
 
     // Mean and largest free edge of the bodies' surfaces.
     double       sum = 0, longest = 0;
@@ -740,11 +760,23 @@ namespace fdem
       }
     for (const auto &b : bodies)
       if (b->discontinuous && !broken[b->index].empty())
-        contact.search().set_triangles(
-          b->index,
-          contact.search().body_triangles(*b,
-                                          broken[b->index],
-                                          fragments.cell_fragments(b->index)));
+        {
+          auto groups  = contact_groups(fragments.cell_fragments(b->index));
+          const auto n = groups.size();
+          for (const auto &cell : b->triangulation.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              {
+                unsigned int va = cell->face(f)->vertex_index(0);
+                unsigned int vb = cell->face(f)->vertex_index(1);
+                if (broken[b->index].count(
+                      {std::min(va, vb), std::max(va, vb)}))
+                  groups[cell->active_cell_index()] =
+                    n + cell->active_cell_index();
+              }
+          contact.search().set_triangles(
+            b->index,
+            contact.search().body_triangles(*b, broken[b->index], groups));
+        }
   }
 
   void
@@ -1148,8 +1180,20 @@ namespace fdem
     EnergyLog           energy_log(dir + "/energy.csv", resumed);
     FragmentLog         fragment_log(dir + "/fragments.csv", resumed);
     std::vector<double> body_masses;
+    std::vector<bool>   fracturable;
     for (unsigned int b = 0; b < m.bodies.size(); ++b)
-      body_masses.push_back(lumped_mass(b));
+      {
+        body_masses.push_back(lumped_mass(b));
+        fracturable.push_back(m.bodies[b]->discontinuous);
+      }
+    TrajectoryLog            trajectory_log(dir + "/trajectories.csv");
+    double                   moving_kinetic = 0;
+    std::vector<std::string> wall_names;
+    for (const auto &w : m.prm.contact.walls)
+      wall_names.push_back(w.name);
+    std::unique_ptr<WallLog> wall_log;
+    if (m.prm.contact.enabled && !wall_names.empty())
+      wall_log = std::make_unique<WallLog>(dir + "/walls.csv", wall_names);
 
     const double t_end        = m.prm.time.end_time;
     const auto   max_steps    = m.prm.time.max_steps;
@@ -1163,7 +1207,31 @@ namespace fdem
       energy_log.write(
         s.time, s.step, m.integrator.kinetic_energy(s), terms, err, series);
       m.fragments.update(m.interfaces);
-      fragment_log.write(s.time, s.step, m.fragments.compute(s), body_masses);
+      const auto fragments = m.fragments.compute(s);
+      // The moving mass of a run-out: the fracturable bodies, if any.
+      moving_kinetic = 0;
+      bool any       = false;
+      for (const auto &f : fragments)
+        if (fracturable[f.body])
+          {
+            moving_kinetic += f.kinetic;
+            any = true;
+          }
+      if (!any)
+        moving_kinetic = m.integrator.kinetic_energy(s);
+      fragment_log.write(s.time, s.step, fragments, body_masses);
+      trajectory_log.write(s.time, fragments, fracturable);
+      if (wall_log)
+        {
+          std::vector<std::array<double, 5>> loads;
+          for (unsigned int w = 0; w < wall_names.size(); ++w)
+            {
+              const auto &l = m.contact.wall_loads()[m.bodies.size() + w];
+              loads.push_back(
+                {{l.fx, l.fy, l.impulse_x, l.impulse_y, l.energy}});
+            }
+          wall_log->write(s.time, loads);
+        }
     };
     // Series of the contributors that have them (joint slip and stresses)
     // in joints.csv.
@@ -1279,6 +1347,11 @@ namespace fdem
     auto          last_print = t0;
     const double  eps        = 1e-9 * m.dt;
     unsigned long n          = 0;
+    // The run-out stop: the kinetic energy of the fracturable bodies has
+    // fallen below a fraction of its peak (not carried by a checkpoint:
+    // a restarted run measures its peak again).
+    double peak_kinetic = 0;
+    bool   settled      = false;
     if (resumed)
       {
         next_vtu = ro.next_vtu;
@@ -1302,7 +1375,7 @@ namespace fdem
       save_checkpoint(r.checkpoint);
       last_checkpoint = std::chrono::steady_clock::now();
     };
-    while (s.time < t_end - eps && n < max_steps)
+    while (s.time < t_end - eps && n < max_steps && !settled)
       {
         const double t_next = s.time + m.dt;
         const bool csv_due = op.csv_interval == 0 || t_next >= next_csv - eps ||
@@ -1322,10 +1395,16 @@ namespace fdem
             write_energy();
             write_probes();
             write_series();
+            // The run-out is over once the motion has died down.
+            peak_kinetic = std::max(peak_kinetic, moving_kinetic);
+            settled =
+              m.prm.time.stop_kinetic_fraction > 0 &&
+              s.time >= m.prm.time.earliest_stop &&
+              moving_kinetic < m.prm.time.stop_kinetic_fraction * peak_kinetic;
             while (next_csv <= s.time + eps)
               next_csv += op.csv_interval > 0 ? op.csv_interval : m.dt;
           }
-        if (vtu_due)
+        if (vtu_due || (settled && op.write_vtu))
           {
             write_snapshot();
             while (next_vtu <= s.time + eps)
