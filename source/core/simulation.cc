@@ -264,6 +264,10 @@ namespace fdem
     unsigned int crack_topology = 0;
     double
     total_energy(std::vector<EnergyTerm> &terms);
+    // The energy balance error (and the terms behind it, as total_energy()
+    // gives them); raises the running scale of the balance.
+    double
+    balance_error(std::vector<EnergyTerm> &terms);
     std::string
     output_directory() const
     {
@@ -760,23 +764,13 @@ namespace fdem
       }
     for (const auto &b : bodies)
       if (b->discontinuous && !broken[b->index].empty())
-        {
-          auto groups  = contact_groups(fragments.cell_fragments(b->index));
-          const auto n = groups.size();
-          for (const auto &cell : b->triangulation.active_cell_iterators())
-            for (const unsigned int f : cell->face_indices())
-              {
-                unsigned int va = cell->face(f)->vertex_index(0);
-                unsigned int vb = cell->face(f)->vertex_index(1);
-                if (broken[b->index].count(
-                      {std::min(va, vb), std::max(va, vb)}))
-                  groups[cell->active_cell_index()] =
-                    n + cell->active_cell_index();
-              }
-          contact.search().set_triangles(
-            b->index,
-            contact.search().body_triangles(*b, broken[b->index], groups));
-        }
+        // Cells on a crack get groups of their own in body_triangles().
+        contact.search().set_triangles(
+          b->index,
+          contact.search().body_triangles(
+            *b,
+            broken[b->index],
+            contact_groups(fragments.cell_fragments(b->index))));
   }
 
   void
@@ -880,17 +874,17 @@ namespace fdem
     // Absorbing boundaries with static reactions are held along their
     // normal while the initial state settles (nodes constrained otherwise
     // keep their own constraint).
+    const auto                held_nodes = m.absorbing.held_nodes();
     std::vector<unsigned int> held;
-    for (const auto &h : m.absorbing.held_nodes())
-      if (!m.constraints.is_constrained(h.node) ||
-          std::find(held.begin(), held.end(), h.node) != held.end())
-        {
-          if (held.empty() || held.back() != h.node)
-            held.push_back(h.node);
-          m.constraints.roller(h.node, h.nx, h.ny);
-        }
+    for (const auto &h : held_nodes)
+      if (!m.constraints.is_constrained(h.node))
+        held.push_back(h.node);
     std::sort(held.begin(), held.end());
     held.erase(std::unique(held.begin(), held.end()), held.end());
+    // A corner node of two boundaries gets both normals (it is fixed).
+    for (const auto &h : held_nodes)
+      if (std::binary_search(held.begin(), held.end(), h.node))
+        m.constraints.roller(h.node, h.nx, h.ny);
 
     if (m.prm.initial_state.static_solve)
       for (const auto &b : m.bodies)
@@ -975,11 +969,17 @@ namespace fdem
   double
   Simulation::energy_balance_error()
   {
-    auto                   &m = *impl;
     std::vector<EnergyTerm> terms;
-    const double            E      = m.total_energy(terms);
-    double                  scale  = m.integrator.kinetic_energy(m.s);
-    double                  stored = 0;
+    return impl->balance_error(terms);
+  }
+
+  double
+  Simulation::Impl::balance_error(std::vector<EnergyTerm> &terms)
+  {
+    auto        &m      = *this;
+    const double E      = m.total_energy(terms);
+    double       scale  = m.integrator.kinetic_energy(m.s);
+    double       stored = 0;
     for (const auto &t : terms)
       if (t.kind == EnergyTerm::stored)
         stored += std::abs(t.value);
@@ -1075,20 +1075,20 @@ namespace fdem
     if (tp.energy_tolerance > 0)
       {
         // The check leaves the scale of the balance as the output sees it.
-        const double scale = m.energy_scale;
-        const double err   = energy_balance_error();
-        const bool   above = m.energy_scale > m.energy_floor;
-        m.energy_scale     = scale;
+        const double            scale = m.energy_scale;
         std::vector<EnergyTerm> terms;
-        m.total_energy(terms);
+        const double            err   = m.balance_error(terms);
+        const bool              above = m.energy_scale > m.energy_floor;
+        m.energy_scale                = scale;
         terms.insert(terms.begin(),
                      {"kinetic",
                       m.integrator.kinetic_energy(s),
                       EnergyTerm::stored});
-        // The terms that changed most since the last check, and the
-        // fastest node.
+        const bool failed = above && !(err <= tp.energy_tolerance);
+        // On failure: the terms that changed most since the last check, and
+        // the fastest node.
         std::string grew;
-        if (m.last_terms.size() == terms.size())
+        if (failed && m.last_terms.size() == terms.size())
           {
             std::vector<std::pair<double, std::string>> d;
             for (std::size_t k = 0; k < terms.size(); ++k)
@@ -1126,7 +1126,7 @@ namespace fdem
           }
         m.last_terms      = std::move(terms);
         m.last_check_step = s.step;
-        if (above && !(err <= tp.energy_tolerance))
+        if (failed)
           throw RunError("energy balance error " + std::to_string(err) +
                          " over the tolerance 'Time/Energy tolerance' = " +
                          std::to_string(tp.energy_tolerance) + " " + when +
@@ -1198,9 +1198,8 @@ namespace fdem
     const double t_end        = m.prm.time.end_time;
     const auto   max_steps    = m.prm.time.max_steps;
     auto         write_energy = [&]() {
-      std::vector<EnergyTerm> terms;
-      m.total_energy(terms);
-      const double                                err = energy_balance_error();
+      std::vector<EnergyTerm>                     terms;
+      const double                                err = m.balance_error(terms);
       std::vector<std::pair<std::string, double>> series;
       for (const auto *c : m.integrator.contributors)
         c->series(series);
