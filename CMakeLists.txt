@@ -50,6 +50,7 @@ deal_ii_setup_target(fdem_exe)
 # Benchmarks: a separate target, never part of the test suite.
 add_executable(fdem_bench EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/bench.cc)
 target_link_libraries(fdem_bench fdem)
+target_compile_definitions(fdem_bench PRIVATE FDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(fdem_bench)
 # The yardstick (a byte-identical copy of shared/bench/roofline_probe.cc),
 # built with the same flags as libfdem.

@@ -418,13 +418,16 @@ namespace fdem
         kinematics(nd, x, y, kin);
         if (state[i] == intact_state)
           {
-            const IntactBond &bd   = bonds[i];
-            bool              over = false;
+            const IntactBond &bd = bonds[i];
+            // The strength test without data-dependent branches: in a
+            // loaded body the signs of o and s are random from one interface
+            // to the next, and mispredicted branches cost more than this.
+            bool over = false;
             if (grow)
               for (unsigned int e = 0; e < 2; ++e)
-                over = over || kin.o[e] > bd.o_p ||
-                       std::abs(kin.s[e]) >
-                         bd.s_p0 + (kin.o[e] < 0 ? -kin.o[e] * bd.q : 0.);
+                over = over | (kin.o[e] > bd.o_p) |
+                       (std::abs(kin.s[e]) >
+                        bd.s_p0 + std::max(-kin.o[e], 0.) * bd.q);
             if (!over)
               {
                 for (unsigned int e = 0; e < 2; ++e)

@@ -257,23 +257,39 @@ namespace fdem
       const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
       const auto        &inc = blk.incidence;
       const double      *bx = blk.buffer_x.data(), *by = blk.buffer_y.data();
-      for (std::size_t i = i0; i < i1; ++i)
-        {
-          const std::size_t node = blk.first_node + i;
-          double            fx = s.fx[node], fy = s.fy[node];
-          for (unsigned int j = inc.begin[i]; j < inc.begin[i + 1]; ++j)
-            {
-              const unsigned int slot = inc.slots[j];
-              const unsigned int e = slot / nn, k = slot % nn;
-              for (unsigned int q = 0; q < nq; ++q)
-                {
-                  fx += bx[(nq * e + q) * nn + k];
-                  fy += by[(nq * e + q) * nn + k];
-                }
-            }
-          s.fx[node] = fx;
-          s.fy[node] = fy;
-        }
+      // One point per cell (P1 triangles): a slot's entry is the slot
+      // itself, without the division by the nodes per cell.
+      if (nq == 1)
+        for (std::size_t i = i0; i < i1; ++i)
+          {
+            const std::size_t node = blk.first_node + i;
+            double            fx = s.fx[node], fy = s.fy[node];
+            for (unsigned int j = inc.begin[i]; j < inc.begin[i + 1]; ++j)
+              {
+                fx += bx[inc.slots[j]];
+                fy += by[inc.slots[j]];
+              }
+            s.fx[node] = fx;
+            s.fy[node] = fy;
+          }
+      else
+        for (std::size_t i = i0; i < i1; ++i)
+          {
+            const std::size_t node = blk.first_node + i;
+            double            fx = s.fx[node], fy = s.fy[node];
+            for (unsigned int j = inc.begin[i]; j < inc.begin[i + 1]; ++j)
+              {
+                const unsigned int slot = inc.slots[j];
+                const unsigned int e = slot / nn, k = slot % nn;
+                for (unsigned int q = 0; q < nq; ++q)
+                  {
+                    fx += bx[(nq * e + q) * nn + k];
+                    fy += by[(nq * e + q) * nn + k];
+                  }
+              }
+            s.fx[node] = fx;
+            s.fy[node] = fy;
+          }
     }
   } // namespace
 
