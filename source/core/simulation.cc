@@ -788,7 +788,10 @@ namespace fdem
     integrator.local_damping = ip.relaxation_damping;
     constraints.set_at_rest(true);
     std::vector<double> rx, ry;
-    for (unsigned long k = 0; k < ip.max_relaxation_steps; ++k)
+    double              rmax = 0;
+    unsigned int        worst = 0;
+    unsigned long       k     = 0;
+    for (; k < ip.max_relaxation_steps; ++k)
       {
         s.time = 0;
         step(dt, false);
@@ -797,13 +800,35 @@ namespace fdem
             rx = s.fx;
             ry = s.fy;
             constraints.project(rx, ry);
-            double rmax = 0;
+            rmax = 0;
             for (std::size_t i = 0; i < s.n_nodes(); ++i)
-              rmax = std::max(rmax, std::hypot(rx[i], ry[i]));
+              if (std::hypot(rx[i], ry[i]) > rmax)
+                {
+                  rmax  = std::hypot(rx[i], ry[i]);
+                  worst = i;
+                }
             if (rmax < ip.relaxation_tolerance * wmax)
               break;
           }
       }
+    // Not settled: say so. On absorbing boundaries with static reactions
+    // the loads then miss what has not reached the boundary yet, and the
+    // whole model drifts through the dashpots at (missing load) / (rho c A)
+    // (the rock fall scene sank at 1-3 cm/s after 20,000 steps).
+    if (k == ip.max_relaxation_steps)
+      std::cerr << "fdem: warning: dynamic relaxation stopped after "
+                << ip.max_relaxation_steps
+                << " steps ('Initial state/Maximum relaxation steps') with an "
+                   "unbalanced force of "
+                << rmax / wmax
+                << " times the largest nodal weight, above 'Relaxation "
+                   "tolerance' = "
+                << ip.relaxation_tolerance << ", at node " << worst << " ("
+                << s.x[worst] << ", " << s.y[worst]
+                << "): the initial state is not at rest. Absorbing "
+                   "boundaries with static reactions then miss the "
+                   "unbalanced load, and the model drifts through their "
+                   "dashpots; allow more steps or a larger tolerance\n";
     integrator.local_damping = 0;
     constraints.set_at_rest(false);
     std::fill(s.vx.begin(), s.vx.end(), 0.);

@@ -487,7 +487,28 @@ namespace fdem
         c.k0 = c.k1 = 0;
         c.overlap   = Overlap();
       }
-    const auto contacts = [&](const std::size_t k0, const std::size_t k1) {
+    // The boxes of the triangles once per step, not once per candidate.
+    tri_box.resize(4 * tris.size());
+    parallel::for_range(tris.size(),
+                        [&](const std::size_t i0, const std::size_t i1) {
+                          for (std::size_t i = i0; i < i1; ++i)
+                            {
+                              const auto  &t  = tris[i];
+                              const double x0 = search_.px(s, t.point[0]),
+                                           x1 = search_.px(s, t.point[1]),
+                                           x2 = search_.px(s, t.point[2]);
+                              const double y0 = search_.py(s, t.point[0]),
+                                           y1 = search_.py(s, t.point[1]),
+                                           y2 = search_.py(s, t.point[2]);
+                              double *b       = &tri_box[4 * i];
+                              b[0]            = std::min({x0, x1, x2});
+                              b[1]            = std::max({x0, x1, x2});
+                              b[2]            = std::min({y0, y1, y2});
+                              b[3]            = std::max({y0, y1, y2});
+                            }
+                        });
+    const double *box      = tri_box.data();
+    const auto    contacts = [&](const std::size_t k0, const std::size_t k1) {
       ContactChunk &out = contact_chunks[k0 / parallel::chunk_size];
       out.k0            = k0;
       out.k1            = k1;
@@ -506,27 +527,25 @@ namespace fdem
               X[i][0] = search_.px(s, tc.point[i]);
               X[i][1] = search_.py(s, tc.point[i]);
             }
-          const double cb[4] = {std::min({X[0][0], X[1][0], X[2][0]}),
-                                std::max({X[0][0], X[1][0], X[2][0]}),
-                                std::min({X[0][1], X[1][1], X[2][1]}),
-                                std::max({X[0][1], X[1][1], X[2][1]})};
+          const double *cb = &box[4 * ci];
           pf.clear();
           double       N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
           unsigned int other = 0;
           for (unsigned int q = key_begin[k]; q < key_begin[k + 1]; ++q)
             {
               const unsigned int tj = cands[q].second;
-              const auto        &tt = tris[tj];
+              const double      *tb = &box[4 * tj];
+              // One branch for the four tests: about half the candidates
+              // are rejected here, at random.
+              if ((tb[1] < cb[0]) | (tb[0] > cb[1]) | (tb[3] < cb[2]) |
+                  (tb[2] > cb[3]))
+                continue;
+              const auto &tt = tris[tj];
               for (unsigned int i = 0; i < 3; ++i)
                 {
                   X[3 + i][0] = search_.px(s, tt.point[i]);
                   X[3 + i][1] = search_.py(s, tt.point[i]);
                 }
-              if (std::max({X[3][0], X[4][0], X[5][0]}) < cb[0] ||
-                  std::min({X[3][0], X[4][0], X[5][0]}) > cb[1] ||
-                  std::max({X[3][1], X[4][1], X[5][1]}) < cb[2] ||
-                  std::min({X[3][1], X[4][1], X[5][1]}) > cb[3])
-                continue;
               const Law &law = laws[tc.owner * n_owners + tt.owner];
               PairForce  r;
               if (!pair_force(X, tc.free_edges, tt.free_edges, law.penalty, r))
@@ -559,8 +578,8 @@ namespace fdem
             tri_joint_point[ci] >= 0 &&
                 joints[joint_points_[tri_joint_point[ci]].joint].owner_b ==
                   other ?
-              tri_joint_point[ci] :
-              -1;
+                 tri_joint_point[ci] :
+                 -1;
           if (pf.empty())
             {
               // Contact lost: the energy of the stick spring is released.
@@ -656,8 +675,8 @@ namespace fdem
               // A pair with a wall: its forces on the body are kept for
               // what the wall receives.
               const int  wall = tt.rigid ? int(tt.owner) :
-                                tc.rigid ? int(tc.owner) :
-                                           -1;
+                                   tc.rigid ? int(tc.owner) :
+                                              -1;
               const auto add_w =
                 [&](const unsigned int p, const double gx, const double gy) {
                   add(out, p, gx, gy);

@@ -1,12 +1,16 @@
 // Short, coarse version of the rock fall scene prm/rockfall.prm (Lisjak &
 // Grasselli 2011, sec. 4.2): 29 fracturable boulders on the planar slide's
-// slope, a 4 m rigid wall, El Centro 1940 NS + UP on the source line.
+// slope, a 4 m rigid wall, El Centro 1940 NS + UP as the incident wave of
+// the compliant base.
 //
-// Part 1: the first 2.5 s of shaking on a coarse mesh. Checks: 29 boulders
-// (one fragment each at the start), the boulders start moving (some centroid
-// moves more than 2 cm, and more than under gravity alone over the same
-// time is not required here), the energy balance closes within 2 % at every
-// check.
+// Part 1: the first 2.5 s of shaking on a coarse mesh, from the scene's
+// settled state (dynamic relaxation to its tolerance), and the same 2.5 s
+// under gravity alone from the same state (a checkpoint). Checks: 29
+// boulders (one fragment each at the start); the boulders start moving: a
+// centroid moves more than 2 cm, and more than half of them do, over twice
+// as many as under gravity alone (so that a drift of the model or creep on
+// the contacts does not pass for the earthquake's effect); the energy
+// balance closes within 2 % at every check.
 // Part 2: the wall. The same scene without shaking, the wall moved to 3 m
 // from the toe and every boulder launched at 4 m/s down the joint, for
 // 0.8 s (the first impacts on the wall, from 0.45 s). Checks: the wall
@@ -34,11 +38,9 @@ namespace
            " set Output directory = results\nend\n"
            "subsection Time\n set End time = 100\n"
            " set Stop below kinetic energy = 0\nend\n"
-           "subsection Initial state\n set Maximum relaxation steps = 5000\n"
-           "end\n"
            "subsection Output\n set Write VTU = false\n"
            " set Progress = false\nend\n"
-           "subsection Boundary source\n subsection Ground motion x\n"
+           "subsection Boundary bottom\n subsection Ground motion x\n"
            "  set File = " +
            src + "/prm/records/RSN6_IMPVALL.I_I-ELC180-hor1.AT2\n end\n" +
            " subsection Ground motion y\n  set File = " + src +
@@ -69,49 +71,72 @@ main(int argc, char **argv)
                           std::string(FDEM_SOURCE_DIR) +
                           "/prm/rockfall.geo\";\n");
 
-  // Part 1: shaking.
-  {
-    fdem::Simulation sim(fdem::Parameters::from_string(scene(""), "."));
-    sim.initialize();
-    const auto start = boulder_fragments(sim);
-    log.check_absolute("boulders (fragments) at the start",
-                       start.size(),
-                       29,
-                       0);
-    double       worst = 0;
-    const double T     = 2.5;
-    const auto   steps = std::lround(T / sim.time_step());
-    for (int k = 0; k < 10; ++k)
-      {
-        sim.advance(steps / 10);
-        worst = std::max(worst, sim.energy_balance_error());
-      }
-    const auto   end   = boulder_fragments(sim);
-    double       moved = 0;
-    unsigned int n     = 0;
-    for (const auto &g : end)
-      if (g.parent < start.size())
+  // Part 1: shaking, beside gravity alone from the same settled state.
+  const std::string no_shaking =
+    "subsection Boundary bottom\n"
+    " subsection Ground motion x\n  set Type = none\n end\n"
+    " subsection Ground motion y\n  set Type = none\n end\nend\n";
+  const double T = 2.5;
+  double       moved[2];   // largest centroid displacement: shaking, gravity
+  unsigned int n_moved[2]; // boulder fragments moved more than 2 cm
+  for (const int shaking : {1, 0})
+    {
+      fdem::Simulation sim(
+        fdem::Parameters::from_string(scene(shaking ? "" : no_shaking), "."));
+      if (shaking)
         {
-          const auto  &a = start[g.parent];
-          const double d = std::hypot(g.x - a.x, g.y - a.y);
-          moved          = std::max(moved, d);
-          n += d > 0.02;
+          sim.initialize();
+          sim.save_checkpoint("settled.h5");
         }
-    std::printf("largest centroid displacement %.4g m, %u fragments moved\n",
-                moved,
-                n);
-    log.check_true("El Centro 2.5 s: boulders move (centroid > 2 cm)", n > 0);
-    log.check_below("El Centro 2.5 s: largest energy balance error",
-                    worst,
-                    0.02);
-  }
+      else
+        sim.load_checkpoint("settled.h5");
+      const auto start = boulder_fragments(sim);
+      if (shaking)
+        log.check_absolute("boulders (fragments) at the start",
+                           start.size(),
+                           29,
+                           0);
+      double     worst = 0;
+      const auto steps = std::lround(T / sim.time_step());
+      for (int k = 0; k < 10; ++k)
+        {
+          sim.advance(steps / 10);
+          worst = std::max(worst, sim.energy_balance_error());
+        }
+      double       d_max = 0;
+      unsigned int n     = 0;
+      for (const auto &g : boulder_fragments(sim))
+        if (g.parent < start.size())
+          {
+            const auto  &a = start[g.parent];
+            const double d = std::hypot(g.x - a.x, g.y - a.y);
+            d_max          = std::max(d_max, d);
+            n += d > 0.02;
+          }
+      moved[shaking ? 0 : 1]   = d_max;
+      n_moved[shaking ? 0 : 1] = n;
+      std::printf("%s: largest centroid displacement %.4g m, %u fragments "
+                  "moved more than 2 cm\n",
+                  shaking ? "El Centro 2.5 s" : "gravity alone 2.5 s",
+                  d_max,
+                  n);
+      log.check_below(std::string(shaking ? "El Centro" : "gravity alone") +
+                        " 2.5 s: largest energy balance error",
+                      worst,
+                      0.02);
+    }
+  log.check_true("El Centro 2.5 s: boulders move (a centroid > 2 cm)",
+                 moved[0] > 0.02);
+  log.check_true("El Centro 2.5 s: more than half the boulders moved more "
+                 "than 2 cm, more than twice as many as under gravity alone",
+                 n_moved[0] > 14 && n_moved[0] > 2 * n_moved[1]);
 
   // Part 2: boulders launched at the wall.
   {
     fdem::Simulation sim(fdem::Parameters::from_string(
-      scene("subsection Boundary source\n"
-            " subsection Ground motion x\n  set Type = none\n end\n"
-            " subsection Ground motion y\n  set Type = none\n end\nend\n"
+      scene(no_shaking +
+            "subsection Initial state\n set Maximum relaxation steps = "
+            "5000\nend\n"
             "subsection Rigid wall wall\n"
             " set Points = -3, 0.15; -3, 4; -3.5, 4; -3.5, 0.15\nend\n"
             "subsection Body boulders\n set Initial velocity = -3.63, "

@@ -270,6 +270,9 @@ namespace fdem
 
     // Per contact triangle (aligned with search_.triangles()).
     std::vector<double> tri_length, tri_height;
+    // Bounding box of each search triangle at this step (x min, x max,
+    // y min, y max), for the first test of every candidate pair.
+    std::vector<double> tri_box;
     std::vector<int>    tri_joint_point;
     unsigned long       prepared_for = static_cast<unsigned long>(-1);
     unsigned long       keys_for     = static_cast<unsigned long>(-1);
