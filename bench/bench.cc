@@ -118,37 +118,7 @@ namespace
           prm += "subsection Contact\n set Enabled = false\nend\n";
       }
     else if (kind == "rubble")
-      {
-        const double b = 0.5, gap = 0.02;
-        std::string  geo, names, bodies;
-        unsigned int k = 0;
-        for (unsigned int j = 0; j < n; ++j)
-          for (unsigned int i = 0; i < n; ++i, ++k)
-            {
-              const std::string name = "b" + std::to_string(k);
-              const double      x0   = 0.05 + i * (b + gap) + (j % 2) * 0.5 * b;
-              const double      y0   = 0.01 + j * (b + gap);
-              geo += fdem_test::block_geo(name, k + 1, x0, y0, b, b, 4, 4);
-              names += (k ? ", " : "") + name;
-              bodies += fdem_test::body_prm(name, 1e9, 2700);
-            }
-        std::ofstream("bench_rubble.geo") << geo;
-        const double W = 0.1 + n * (b + gap) + 0.5 * b;
-        const double H = 2 * n * (b + gap);
-        char         walls[256];
-        std::snprintf(
-          walls, sizeof(walls), "0, %g; 0, 0; %g, 0; %g, %g", H, W, W, H);
-        prm = "subsection Scene\n set Mesh file = " + here +
-              "bench_rubble.geo\n"
-              " set Gravity = 0, -9.81\nend\n"
-              "subsection Bodies\n set Names = " +
-              names + "\nend\n" + bodies +
-              "subsection Rigid walls\n set Names = box\nend\n"
-              "subsection Rigid wall box\n set Points = " +
-              walls +
-              "\nend\n"
-              "subsection Contact\n set Friction angle = 30\nend\n";
-      }
+      prm = fdem_test::rubble_scene(n, here + "bench_rubble.geo");
     else if (kind == "planar_slide" || kind == "rockfall")
       {
         const double  f = n / 100.;

@@ -13,7 +13,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -31,36 +30,9 @@ namespace
   Figures
   run(const unsigned int n, const unsigned long steps)
   {
-    const double b = 0.5, gap = 0.02;
-    std::string  geo, names, bodies;
-    unsigned int k = 0;
-    for (unsigned int j = 0; j < n; ++j)
-      for (unsigned int i = 0; i < n; ++i, ++k)
-        {
-          const std::string name = "b" + std::to_string(k);
-          const double      x0   = 0.05 + i * (b + gap) + (j % 2) * 0.5 * b;
-          const double      y0   = 0.01 + j * (b + gap);
-          geo += fdem_test::block_geo(name, k + 1, x0, y0, b, b, 4, 4);
-          names += (k ? ", " : "") + name;
-          bodies += fdem_test::body_prm(name, 1e9, 2700);
-        }
-    std::ofstream("rubble.geo") << geo;
-    const double W = 0.1 + n * (b + gap) + 0.5 * b;
-    const double H = 2 * n * (b + gap);
-    char         walls[256];
-    std::snprintf(
-      walls, sizeof(walls), "0, %g; 0, 0; %g, 0; %g, %g", H, W, W, H);
     const std::string prm =
-      "subsection Scene\n set Mesh file = rubble.geo\n set Gravity = 0, -9.81\n"
-      "end\n"
-      "subsection Bodies\n set Names = " +
-      names + "\nend\n" + bodies +
-      "subsection Initial state\n set Static solve = false\nend\n"
-      "subsection Rigid walls\n set Names = box\nend\n"
-      "subsection Rigid wall box\n set Points = " +
-      walls +
-      "\nend\n"
-      "subsection Contact\n set Friction angle = 30\nend\n";
+      fdem_test::rubble_scene(n, "rubble.geo") +
+      "subsection Initial state\n set Static solve = false\nend\n";
     fdem::Simulation sim(fdem::Parameters::from_string(prm, "."));
     sim.initialize();
     // Let the rows fall onto each other and pile up (the bottom row lands

@@ -788,7 +788,7 @@ namespace fdem
     integrator.local_damping = ip.relaxation_damping;
     constraints.set_at_rest(true);
     std::vector<double> rx, ry;
-    double              rmax = 0;
+    double              rmax  = 0;
     unsigned int        worst = 0;
     unsigned long       k     = 0;
     for (; k < ip.max_relaxation_steps; ++k)
@@ -802,9 +802,9 @@ namespace fdem
             constraints.project(rx, ry);
             rmax = 0;
             for (std::size_t i = 0; i < s.n_nodes(); ++i)
-              if (std::hypot(rx[i], ry[i]) > rmax)
+              if (const double r = std::hypot(rx[i], ry[i]); r > rmax)
                 {
-                  rmax  = std::hypot(rx[i], ry[i]);
+                  rmax  = r;
                   worst = i;
                 }
             if (rmax < ip.relaxation_tolerance * wmax)
@@ -1295,9 +1295,7 @@ namespace fdem
         ".vtu";
       write_file_atomically(dir + "/" + name, m.contact.joint_points_vtu(s));
       joint_records.emplace_back(s.time, name);
-      std::ostringstream pvd;
-      dealii::DataOutBase::write_pvd_record(pvd, joint_records);
-      write_file_atomically(dir + "/joints.pvd", pvd.str());
+      write_pvd_atomically(dir + "/joints.pvd", joint_records);
     };
     auto write_snapshot = [&]() {
       m.fragments.update(m.interfaces);
@@ -1313,11 +1311,7 @@ namespace fdem
         crack_writer.restore(ro.cracks);
         joint_records = ro.joints;
         if (!joint_records.empty())
-          {
-            std::ostringstream pvd;
-            dealii::DataOutBase::write_pvd_record(pvd, joint_records);
-            write_file_atomically(dir + "/joints.pvd", pvd.str());
-          }
+          write_pvd_atomically(dir + "/joints.pvd", joint_records);
       }
     else
       {

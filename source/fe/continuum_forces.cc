@@ -257,39 +257,21 @@ namespace fdem
       const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
       const auto        &inc = blk.incidence;
       const double      *bx = blk.buffer_x.data(), *by = blk.buffer_y.data();
-      // One point per cell (P1 triangles): a slot's entry is the slot
-      // itself, without the division by the nodes per cell.
-      if (nq == 1)
-        for (std::size_t i = i0; i < i1; ++i)
-          {
-            const std::size_t node = blk.first_node + i;
-            double            fx = s.fx[node], fy = s.fy[node];
-            for (unsigned int j = inc.begin[i]; j < inc.begin[i + 1]; ++j)
+      // inc.slots holds, for each of a node's slots, the buffer entry of
+      // its first point (set in add_body()); point q is nn entries on.
+      for (std::size_t i = i0; i < i1; ++i)
+        {
+          const std::size_t node = blk.first_node + i;
+          double            fx = s.fx[node], fy = s.fy[node];
+          for (unsigned int j = inc.begin[i]; j < inc.begin[i + 1]; ++j)
+            for (unsigned int q = 0; q < nq; ++q)
               {
-                fx += bx[inc.slots[j]];
-                fy += by[inc.slots[j]];
+                fx += bx[inc.slots[j] + q * nn];
+                fy += by[inc.slots[j] + q * nn];
               }
-            s.fx[node] = fx;
-            s.fy[node] = fy;
-          }
-      else
-        for (std::size_t i = i0; i < i1; ++i)
-          {
-            const std::size_t node = blk.first_node + i;
-            double            fx = s.fx[node], fy = s.fy[node];
-            for (unsigned int j = inc.begin[i]; j < inc.begin[i + 1]; ++j)
-              {
-                const unsigned int slot = inc.slots[j];
-                const unsigned int e = slot / nn, k = slot % nn;
-                for (unsigned int q = 0; q < nq; ++q)
-                  {
-                    fx += bx[(nq * e + q) * nn + k];
-                    fy += by[(nq * e + q) * nn + k];
-                  }
-              }
-            s.fx[node] = fx;
-            s.fy[node] = fy;
-          }
+          s.fx[node] = fx;
+          s.fy[node] = fy;
+        }
     }
   } // namespace
 
@@ -356,6 +338,12 @@ namespace fdem
     if (blk.buffered)
       {
         blk.incidence.build(node_of_slot, n_block_nodes);
+        // Slot e nn + k (node k of cell e) becomes the buffer entry of its
+        // first point, (nq e) nn + k: the gather then needs no division
+        // (and for one point per cell the two are the same).
+        const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
+        for (auto &slot : blk.incidence.slots)
+          slot = nq * (slot / nn) * nn + slot % nn;
         blk.buffer_x.resize(blk.nodes.size() * blk.n_q);
         blk.buffer_y.resize(blk.nodes.size() * blk.n_q);
       }

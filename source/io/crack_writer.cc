@@ -94,9 +94,7 @@ namespace fdem
     const std::string name = std::string("cracks-") + tag + ".vtu";
     write_file_atomically(directory + "/" + name, t.str());
     records.emplace_back(s.time, name);
-    std::ostringstream pvd;
-    dealii::DataOutBase::write_pvd_record(pvd, records);
-    write_file_atomically(directory + "/cracks.pvd", pvd.str());
+    write_pvd_atomically(directory + "/cracks.pvd", records);
   }
 
   void
@@ -104,11 +102,8 @@ namespace fdem
     const std::vector<std::pair<double, std::string>> &old_records)
   {
     records = old_records;
-    if (records.empty())
-      return;
-    std::ostringstream pvd;
-    dealii::DataOutBase::write_pvd_record(pvd, records);
-    write_file_atomically(directory + "/cracks.pvd", pvd.str());
+    if (!records.empty())
+      write_pvd_atomically(directory + "/cracks.pvd", records);
   }
 
   FragmentLog::FragmentLog(const std::string &file, const bool append)

@@ -31,6 +31,16 @@ namespace fdem
       throw InputError(path + ": cannot rename the temporary output file");
   }
 
+  void
+  write_pvd_atomically(
+    const std::string                                 &path,
+    const std::vector<std::pair<double, std::string>> &records)
+  {
+    std::ostringstream pvd;
+    dealii::DataOutBase::write_pvd_record(pvd, records);
+    write_file_atomically(path, pvd.str());
+  }
+
   SnapshotWriter::SnapshotWriter(const std::string &directory)
       : directory(directory)
   {
@@ -41,11 +51,8 @@ namespace fdem
     const std::vector<std::pair<double, std::string>> &old_records)
   {
     records = old_records;
-    if (records.empty())
-      return;
-    std::ostringstream pvd;
-    dealii::DataOutBase::write_pvd_record(pvd, records);
-    write_file_atomically(directory + "/solution.pvd", pvd.str());
+    if (!records.empty())
+      write_pvd_atomically(directory + "/solution.pvd", records);
   }
 
   void
@@ -145,8 +152,6 @@ namespace fdem
       write_file_atomically(directory + "/" + pvtu, text.str());
       records.emplace_back(s.time, pvtu);
     }
-    std::ostringstream pvd;
-    dealii::DataOutBase::write_pvd_record(pvd, records);
-    write_file_atomically(directory + "/solution.pvd", pvd.str());
+    write_pvd_atomically(directory + "/solution.pvd", records);
   }
 } // namespace fdem

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 namespace fdem_test
@@ -75,6 +76,44 @@ namespace fdem_test
            "\n set Density = " + std::to_string(rho) +
            "\n set Poisson ratio = 0.25\n set Initial velocity = " + velocity +
            "\n" + extra + "end\n";
+  }
+
+  // A rubble pile (the benchmarks' scene): n x n square elastic blocks of
+  // 0.5 m, 4 x 4 cells (32 triangles) each, in staggered rows 2 cm apart,
+  // in a rigid box, under gravity, Coulomb 30 deg. Writes the mesh to
+  // geo_file (give an absolute path, or one relative to the scene's
+  // folder) and returns the scene without its Initial state subsection.
+  inline std::string
+  rubble_scene(const unsigned int n, const std::string &geo_file)
+  {
+    const double b = 0.5, gap = 0.02;
+    std::string  geo, names, bodies;
+    unsigned int k = 0;
+    for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int i = 0; i < n; ++i, ++k)
+        {
+          const std::string name = "b" + std::to_string(k);
+          const double      x0   = 0.05 + i * (b + gap) + (j % 2) * 0.5 * b;
+          const double      y0   = 0.01 + j * (b + gap);
+          geo += block_geo(name, k + 1, x0, y0, b, b, 4, 4);
+          names += (k ? ", " : "") + name;
+          bodies += body_prm(name, 1e9, 2700);
+        }
+    std::ofstream(geo_file) << geo;
+    const double W = 0.1 + n * (b + gap) + 0.5 * b;
+    const double H = 2 * n * (b + gap);
+    char         walls[256];
+    std::snprintf(
+      walls, sizeof(walls), "0, %g; 0, 0; %g, 0; %g, %g", H, W, W, H);
+    return "subsection Scene\n set Mesh file = " + geo_file +
+           "\n set Gravity = 0, -9.81\nend\n"
+           "subsection Bodies\n set Names = " +
+           names + "\nend\n" + bodies +
+           "subsection Rigid walls\n set Names = box\nend\n"
+           "subsection Rigid wall box\n set Points = " +
+           walls +
+           "\nend\n"
+           "subsection Contact\n set Friction angle = 30\nend\n";
   }
 } // namespace fdem_test
 

@@ -79,6 +79,8 @@ namespace fdem
       // Cells that share nodes (or have several points) write their nodal
       // forces into buffer_x, buffer_y (one slot per cell, point and node)
       // and a gather per node adds them; nodes are numbered from first_node.
+      // incidence.slots lists per node the buffer entry of its first point
+      // in each of its cells.
       bool                    buffered   = false;
       unsigned int            first_node = 0;
       parallel::NodeIncidence incidence;

@@ -57,6 +57,12 @@ namespace fdem
   // Writes text to path through a temporary file and a rename.
   void
   write_file_atomically(const std::string &path, const std::string &text);
+
+  // Writes the PVD collection of (time, file) records to path, atomically.
+  void
+  write_pvd_atomically(
+    const std::string                                 &path,
+    const std::vector<std::pair<double, std::string>> &records);
 } // namespace fdem
 
 #endif
