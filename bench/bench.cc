@@ -217,6 +217,12 @@ namespace
               }
           }
       }
+    std::fprintf(stderr,
+                 "%s: %zu contact triangles, %zu candidates, %u rebuilds\n",
+                 kind.c_str(),
+                 c.search().triangles().size(),
+                 c.search().candidates().size(),
+                 static_cast<unsigned int>(c.search().n_rebuilds()));
     if (sim->n_interfaces() > 0)
       std::fprintf(stderr,
                    "%s: %u of %u interfaces broken after the windows\n",

@@ -189,10 +189,18 @@ namespace fdem
     std::vector<unsigned int>
     contact_groups(const std::vector<unsigned int> &cell_fragment)
     {
-      std::map<unsigned int, unsigned int> first;
-      std::vector<unsigned int>            group(cell_fragment.size());
+      const unsigned int        none = std::numeric_limits<unsigned int>::max();
+      std::vector<unsigned int> first;
+      std::vector<unsigned int> group(cell_fragment.size());
       for (unsigned int c = 0; c < cell_fragment.size(); ++c)
-        group[c] = first.emplace(cell_fragment[c], c).first->second;
+        {
+          const unsigned int f = cell_fragment[c];
+          if (f >= first.size())
+            first.resize(f + 1, none);
+          if (first[f] == none)
+            first[f] = c;
+          group[c] = first[f];
+        }
       return group;
     }
   } // namespace
@@ -262,6 +270,8 @@ namespace fdem
     void
                  update_crack_surfaces();
     unsigned int crack_topology = 0;
+    // Broken interfaces whose faces the contact search has.
+    std::size_t cracks_handed = 0;
     double
     total_energy(std::vector<EnergyTerm> &terms);
     // The energy balance error (and the terms behind it, as total_energy()
@@ -554,12 +564,12 @@ namespace fdem
     // A fracturable body drawn as separate blocks starts as one fragment
     // per block, and the blocks touch each other through contact.
     for (const auto &b : bodies)
-      cs.add_triangles(
-        cs.body_triangles(*b,
-                          {},
-                          b->discontinuous ?
-                            contact_groups(fragments.cell_fragments(b->index)) :
-                            std::vector<unsigned int>()));
+      cs.add_body(*b,
+                  b->discontinuous ?
+                    contact_groups(fragments.cell_fragments(b->index)) :
+                    std::vector<unsigned int>(),
+                  b->discontinuous);
+    cracks_handed = 0;
 
     // Mean and largest free edge of the bodies' surfaces.
     double       sum = 0, longest = 0;
@@ -746,31 +756,24 @@ namespace fdem
     if (!prm.contact.enabled)
       return;
     fragments.update(interfaces);
-    // Broken edges of each body as vertex pairs of its triangulation: both
-    // faces of a crack become contact surfaces, and the cells on either
-    // side contact each other once they belong to different fragments.
-    std::vector<std::set<std::pair<unsigned int, unsigned int>>> broken(
+    // The faces of the interfaces broken since the last call, on both
+    // sides: they become contact surfaces, and the cells on either side
+    // contact each other once they belong to different fragments.
+    const auto &broken = interfaces.broken_interfaces();
+    std::vector<std::vector<std::pair<unsigned int, unsigned int>>> faces(
       bodies.size());
-    for (const unsigned int i : interfaces.broken_interfaces())
+    for (; cracks_handed < broken.size(); ++cracks_handed)
       {
-        const auto &loc  = interfaces.location(i);
-        const auto &body = *bodies[loc.body];
-        // A coarse mesh: the active cell index is the index on level 0.
-        const dealii::TriaActiveIterator<dealii::CellAccessor<2>> cell(
-          &body.triangulation, 0, loc.cell_a);
-        unsigned int a = cell->face(loc.face_a)->vertex_index(0);
-        unsigned int b = cell->face(loc.face_a)->vertex_index(1);
-        broken[loc.body].insert({std::min(a, b), std::max(a, b)});
+        const auto &loc = interfaces.location(broken[cracks_handed]);
+        faces[loc.body].emplace_back(loc.cell_a, loc.face_a);
+        faces[loc.body].emplace_back(loc.cell_b, loc.face_b);
       }
     for (const auto &b : bodies)
-      if (b->discontinuous && !broken[b->index].empty())
-        // Cells on a crack get groups of their own in body_triangles().
-        contact.search().set_triangles(
+      if (b->discontinuous && !faces[b->index].empty())
+        contact.search().open_faces(
           b->index,
-          contact.search().body_triangles(
-            *b,
-            broken[b->index],
-            contact_groups(fragments.cell_fragments(b->index))));
+          faces[b->index],
+          contact_groups(fragments.cell_fragments(b->index)));
   }
 
   void
@@ -1806,6 +1809,7 @@ namespace fdem
     // The free surfaces of the cracks come with the contact search's
     // state; fragments follow from the broken interfaces when asked.
     m.crack_topology = m.interfaces.topology_version();
+    m.cracks_handed  = m.interfaces.n_broken();
     m.integrator.forget_level();
     m.initialized = true;
   }

@@ -25,97 +25,238 @@ namespace fdem
     return n_nodes + rigid_x.size() - 1;
   }
 
-  void
-  ContactSearch::add_body(const Body &body)
+  ContactSearch::Surface
+  ContactSearch::make_surface(const Body &body)
   {
-    add_triangles(body_triangles(body, {}, {}));
-  }
-
-  std::vector<ContactSearch::Triangle>
-  ContactSearch::body_triangles(
-    const Body                                            &body,
-    const std::set<std::pair<unsigned int, unsigned int>> &broken_edges,
-    const std::vector<unsigned int>                       &cell_fragment) const
-  {
-    const auto       &tria = body.triangulation;
-    std::vector<bool> on_boundary(tria.n_vertices(), false);
-    std::set<std::pair<unsigned int, unsigned int>> boundary_edges;
-    for (const auto &cell : tria.active_cell_iterators())
-      for (const unsigned int f : cell->face_indices())
-        if (cell->at_boundary(f))
-          {
-            const unsigned int a = cell->face(f)->vertex_index(0);
-            const unsigned int b = cell->face(f)->vertex_index(1);
-            on_boundary[a] = on_boundary[b] = true;
-            boundary_edges.insert({std::min(a, b), std::max(a, b)});
-          }
-    // The faces of broken interfaces are free surfaces too (both sides).
-    for (const auto &e : broken_edges)
-      {
-        on_boundary[e.first] = on_boundary[e.second] = true;
-        boundary_edges.insert(e);
-      }
-    // Cells with an edge on a broken interface.
-    std::vector<bool> on_crack(tria.n_active_cells(), false);
-    if (!broken_edges.empty())
-      for (const auto &cell : tria.active_cell_iterators())
-        for (const unsigned int f : cell->face_indices())
-          {
-            const unsigned int a = cell->face(f)->vertex_index(0);
-            const unsigned int b = cell->face(f)->vertex_index(1);
-            if (broken_edges.count({std::min(a, b), std::max(a, b)}))
-              on_crack[cell->active_cell_index()] = true;
-          }
-    const auto           &V = tria.get_vertices();
-    std::vector<Triangle> tris;
+    const auto &tria = body.triangulation;
+    Surface     S;
+    S.body                = &body;
+    const unsigned int nc = tria.n_active_cells();
+    const unsigned int nv = tria.n_vertices();
+    S.tri.assign(nc, {{-1, -1}});
+    S.flipped.assign(nc, 0);
+    S.free_faces.assign(nc, 0);
+    S.on_crack.assign(nc, 0);
+    S.vertex_on_surface.assign(nv, 0);
+    S.vertex_cells_start.assign(nv + 1, 0);
+    const auto cell0 = tria.begin_active();
+    S.n_faces        = cell0->n_faces();
+    for (unsigned int f = 0; f < S.n_faces; ++f)
+      for (unsigned int v = 0; v < 2; ++v)
+        S.face_vertex[f][v] =
+          cell0->reference_cell().face_to_cell_vertices(f, v, true);
+    const auto &V = tria.get_vertices();
     for (const auto &cell : tria.active_cell_iterators())
       {
-        bool touches = false;
+        const unsigned int c = cell->active_cell_index();
         for (const unsigned int v : cell->vertex_indices())
-          touches = touches || on_boundary[cell->vertex_index(v)];
-        if (!touches)
-          continue;
-        const unsigned int c     = cell->active_cell_index();
-        const auto        &nodes = body.cell_nodes[c];
+          ++S.vertex_cells_start[cell->vertex_index(v) + 1];
+        for (const unsigned int f : cell->face_indices())
+          if (cell->at_boundary(f))
+            {
+              S.free_faces[c] |= 1u << f;
+              for (unsigned int v = 0; v < 2; ++v)
+                S.vertex_on_surface[cell->face(f)->vertex_index(v)] = 1;
+            }
         // Local vertex triples: the triangle itself, or the two halves of
-        // a quadrilateral (deal.II numbers its vertices lexicographically).
-        std::vector<std::array<unsigned int, 3>> halves;
-        if (body.simplex)
-          halves.push_back({{0, 1, 2}});
-        else
+        // a quadrilateral (deal.II numbers its vertices lexicographically),
+        // made counter-clockwise.
+        for (unsigned int h = 0; h < (body.simplex ? 1 : 2); ++h)
           {
-            halves.push_back({{0, 1, 3}});
-            halves.push_back({{0, 3, 2}});
-          }
-        for (unsigned int h = 0; h < halves.size(); ++h)
-          {
-            auto         lv    = halves[h];
+            const auto   lv    = Surface::half(h, body.simplex);
             const auto   p0    = V[cell->vertex_index(lv[0])];
             const auto   p1    = V[cell->vertex_index(lv[1])];
             const auto   p2    = V[cell->vertex_index(lv[2])];
             const double area2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) -
                                  (p2[0] - p0[0]) * (p1[1] - p0[1]);
             if (area2 < 0)
-              std::swap(lv[1], lv[2]);
-            Triangle t;
-            t.owner = body.index;
-            t.cell  = 2 * c + h;
-            t.group = on_crack[c] ?
-                        cell_group_of(body.index, c) :
-                        group_of(body.index,
-                                 cell_fragment.empty() ? 0 : cell_fragment[c]);
-            for (unsigned int e = 0; e < 3; ++e)
-              {
-                t.point[e]           = body.first_node + nodes[lv[e]];
-                const unsigned int a = cell->vertex_index(lv[e]);
-                const unsigned int b = cell->vertex_index(lv[(e + 1) % 3]);
-                if (boundary_edges.count({std::min(a, b), std::max(a, b)}))
-                  t.free_edges |= (1u << e);
-              }
+              S.flipped[c] |= 1u << h;
+          }
+      }
+    for (unsigned int v = 0; v < nv; ++v)
+      S.vertex_cells_start[v + 1] += S.vertex_cells_start[v];
+    S.vertex_cells.resize(S.vertex_cells_start[nv]);
+    std::vector<unsigned int> pos(S.vertex_cells_start.begin(),
+                                  S.vertex_cells_start.end() - 1);
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        S.vertex_cells[pos[cell->vertex_index(v)]++] =
+          cell->active_cell_index();
+    return S;
+  }
+
+  ContactSearch::Triangle
+  ContactSearch::make_triangle(const Surface     &S,
+                               const unsigned int c,
+                               const unsigned int h) const
+  {
+    const Body &body  = *S.body;
+    const auto &nodes = body.cell_nodes[c];
+    auto        lv    = Surface::half(h, body.simplex);
+    if (S.flipped[c] & (1u << h))
+      std::swap(lv[1], lv[2]);
+    Triangle t;
+    t.owner = body.index;
+    t.cell  = 2 * c + h;
+    t.group = 0;
+    for (unsigned int e = 0; e < 3; ++e)
+      {
+        t.point[e] = body.first_node + nodes[lv[e]];
+        // Edge (lv[e], lv[e + 1]) is free if it is a free face of the cell
+        // (the diagonal of a quadrilateral never is).
+        const unsigned int a = lv[e], b = lv[(e + 1) % 3];
+        for (unsigned int f = 0; f < S.n_faces; ++f)
+          if ((S.free_faces[c] & (1u << f)) &&
+              ((S.face_vertex[f][0] == a && S.face_vertex[f][1] == b) ||
+               (S.face_vertex[f][0] == b && S.face_vertex[f][1] == a)))
+            t.free_edges |= (1u << e);
+      }
+    return t;
+  }
+
+  std::vector<ContactSearch::Triangle>
+  ContactSearch::surface_triangles(
+    const Surface                   &S,
+    const std::vector<unsigned int> &cell_group) const
+  {
+    const Body           &body = *S.body;
+    std::vector<Triangle> tris;
+    for (unsigned int c = 0; c < S.tri.size(); ++c)
+      {
+        bool touches = false;
+        for (const unsigned int n : body.cell_nodes[c])
+          touches = touches || S.vertex_on_surface[body.node_vertex[n]];
+        if (!touches)
+          continue;
+        for (unsigned int h = 0; h < (body.simplex ? 1 : 2); ++h)
+          {
+            Triangle t = make_triangle(S, c, h);
+            t.group    = S.on_crack[c] ?
+                           cell_group_of(body.index, c) :
+                           group_of(body.index,
+                                    cell_group.empty() ? 0 : cell_group[c]);
             tris.push_back(t);
           }
       }
     return tris;
+  }
+
+  void
+  ContactSearch::add_body(const Body                      &body,
+                          const std::vector<unsigned int> &cell_group,
+                          const bool                       fracturable)
+  {
+    Surface    S     = make_surface(body);
+    const auto tris  = surface_triangles(S, cell_group);
+    const int  first = triangles_.size();
+    add_triangles(tris);
+    if (!fracturable)
+      return;
+    for (unsigned int k = 0; k < tris.size(); ++k)
+      S.tri[tris[k].cell / 2][tris[k].cell % 2] = first + k;
+    surfaces.push_back(std::move(S));
+  }
+
+  void
+  ContactSearch::open_faces(
+    const unsigned int                                         owner,
+    const std::vector<std::pair<unsigned int, unsigned int>> &faces,
+    const std::vector<unsigned int>                           &cell_group)
+  {
+    Surface *S = nullptr;
+    for (auto &x : surfaces)
+      if (x.body->index == owner)
+        S = &x;
+    if (!S)
+      throw std::logic_error("ContactSearch::open_faces: body " +
+                             std::to_string(owner) +
+                             " was not added as fracturable");
+    const Body               &body = *S->body;
+    std::vector<unsigned int> touched;
+    for (const auto &[c, f] : faces)
+      {
+        S->free_faces[c] |= 1u << f;
+        S->on_crack[c] = 1;
+        touched.push_back(c);
+        const auto &nodes = body.cell_nodes[c];
+        for (unsigned int v = 0; v < 2; ++v)
+          {
+            const unsigned int x = body.node_vertex[nodes[S->face_vertex[f][v]]];
+            if (S->vertex_on_surface[x])
+              continue;
+            S->vertex_on_surface[x] = 1;
+            touched.insert(touched.end(),
+                           S->vertex_cells.begin() + S->vertex_cells_start[x],
+                           S->vertex_cells.begin() +
+                             S->vertex_cells_start[x + 1]);
+          }
+      }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (const unsigned int c : touched)
+      for (unsigned int h = 0; h < (body.simplex ? 1 : 2); ++h)
+        {
+          const Triangle t = make_triangle(*S, c, h);
+          if (S->tri[c][h] >= 0)
+            triangles_[S->tri[c][h]].free_edges = t.free_edges;
+          else
+            {
+              S->tri[c][h] = triangles_.size();
+              triangles_.push_back(t);
+            }
+        }
+    for (unsigned int c = 0; c < S->tri.size(); ++c)
+      for (const int i : S->tri[c])
+        if (i >= 0)
+          triangles_[i].group =
+            S->on_crack[c] ?
+              cell_group_of(owner, c) :
+              group_of(owner, cell_group.empty() ? 0 : cell_group[c]);
+    dirty = true;
+    ++version_;
+  }
+
+  void
+  ContactSearch::resync_surfaces()
+  {
+    for (auto &S : surfaces)
+      {
+        const Body        &body  = *S.body;
+        const unsigned int owner = body.index;
+        S.tri.assign(S.tri.size(), {{-1, -1}});
+        std::fill(S.free_faces.begin(), S.free_faces.end(), 0);
+        std::fill(S.on_crack.begin(), S.on_crack.end(), 0);
+        std::fill(S.vertex_on_surface.begin(), S.vertex_on_surface.end(), 0);
+        for (unsigned int i = 0; i < triangles_.size(); ++i)
+          {
+            const Triangle &t = triangles_[i];
+            if (t.rigid || t.owner != owner)
+              continue;
+            const unsigned int c = t.cell / 2, h = t.cell % 2;
+            S.tri[c][h]          = i;
+            S.on_crack[c]        = t.group == cell_group_of(owner, c);
+            for (unsigned int e = 0; e < 3; ++e)
+              if (t.free_edges & (1u << e))
+                {
+                  const unsigned int a =
+                    body.node_vertex[t.point[e] - body.first_node];
+                  const unsigned int b =
+                    body.node_vertex[t.point[(e + 1) % 3] - body.first_node];
+                  S.vertex_on_surface[a] = S.vertex_on_surface[b] = 1;
+                  // The face of the cell with these two vertices.
+                  const auto &nodes = body.cell_nodes[c];
+                  for (unsigned int f = 0; f < S.n_faces; ++f)
+                    {
+                      const unsigned int fa =
+                        body.node_vertex[nodes[S.face_vertex[f][0]]];
+                      const unsigned int fb =
+                        body.node_vertex[nodes[S.face_vertex[f][1]]];
+                      if ((fa == a && fb == b) || (fa == b && fb == a))
+                        S.free_faces[c] |= 1u << f;
+                    }
+                }
+          }
+      }
   }
 
   void
@@ -124,19 +265,6 @@ namespace fdem
     triangles_.insert(triangles_.end(), tris.begin(), tris.end());
     dirty = true;
     ++version_;
-  }
-
-  void
-  ContactSearch::set_triangles(const unsigned int           owner,
-                               const std::vector<Triangle> &tris)
-  {
-    triangles_.erase(std::remove_if(triangles_.begin(),
-                                    triangles_.end(),
-                                    [owner](const Triangle &t) {
-                                      return !t.rigid && t.owner == owner;
-                                    }),
-                     triangles_.end());
-    add_triangles(tris);
   }
 
   bool
@@ -367,5 +495,7 @@ namespace fdem
     g.read("dirty", dirty);
     g.read("rebuilds", rebuilds);
     g.read("version", version_);
+    ++layout_;
+    resync_surfaces();
   }
 } // namespace fdem

@@ -137,6 +137,34 @@ namespace fdem
       double       bc[3], bt[3];
     };
 
+    // Whether the closed half-plane behind one edge of a triangle holds
+    // the other triangle whole: an edge normal of one of them separates
+    // them (separating axis theorem; for two convex polygons the edge
+    // normals suffice). Triangles that only touch are separated too: the
+    // potential of a triangle vanishes on its boundary, so their contact
+    // force is zero. X as in pair_force(), both counter-clockwise.
+    inline bool
+    separated(const double X[6][2])
+    {
+      for (unsigned int o = 0; o < 6; o += 3)
+        {
+          const unsigned int other = 3 - o;
+          for (unsigned int e = 0; e < 3; ++e)
+            {
+              const double *a  = X[o + e];
+              const double *b  = X[o + (e + 1) % 3];
+              const double  nx = b[1] - a[1], ny = a[0] - b[0]; // outward
+              const double  d  = nx * a[0] + ny * a[1];
+              bool          out = true;
+              for (unsigned int k = 0; k < 3; ++k)
+                out &= nx * X[other + k][0] + ny * X[other + k][1] >= d;
+              if (out)
+                return true;
+            }
+        }
+      return false;
+    }
+
     bool
     pair_force(const double        X[6][2],
                const unsigned char free_c,
@@ -401,38 +429,66 @@ namespace fdem
     keys_for                                        = search_.n_rebuilds();
     const auto                               &tris  = search_.triangles();
     const auto                               &cands = search_.candidates();
+    // The histories carry over by key (owner, cell, group of the other).
+    // With the same triangle indices as at the last build both key lists
+    // are sorted by (contactor triangle, group): a merge. Otherwise (a
+    // restart) by a search in the old keys, sorted.
+    const bool merge = keys_layout == search_.layout();
     std::vector<std::pair<Key, unsigned int>> old;
-    old.reserve(keys.size());
-    for (unsigned int k = 0; k < keys.size(); ++k)
-      old.emplace_back(keys[k], k);
-    std::sort(old.begin(), old.end(), [](const auto &a, const auto &b) {
-      return a.first < b.first;
-    });
-    const auto old_history = history;
+    if (!merge)
+      {
+        old.reserve(keys.size());
+        for (unsigned int k = 0; k < keys.size(); ++k)
+          old.emplace_back(keys[k], k);
+        std::sort(old.begin(), old.end(), [](const auto &a, const auto &b) {
+          return a.first < b.first;
+        });
+      }
+    std::vector<Key>          old_keys    = std::move(keys);
+    std::vector<unsigned int> old_tri     = std::move(key_tri);
+    std::vector<History>      old_history = std::move(history);
     keys.clear();
+    key_tri.clear();
     key_begin.clear();
     history.clear();
+    std::size_t o = 0; // merge position in the old keys
     for (unsigned int q = 0; q < cands.size(); ++q)
       {
-        const auto &c = tris[cands[q].first];
-        const Key   key{c.owner, c.cell, tris[cands[q].second].group};
-        if (q == 0 || cands[q].first != cands[q - 1].first ||
-            tris[cands[q - 1].second].group != key.group)
+        const unsigned int i = cands[q].first;
+        const auto        &c = tris[i];
+        const Key          key{c.owner, c.cell, tris[cands[q].second].group};
+        if (q > 0 && i == cands[q - 1].first &&
+            tris[cands[q - 1].second].group == key.group)
+          continue;
+        keys.push_back(key);
+        key_tri.push_back(i);
+        key_begin.push_back(q);
+        History h;
+        if (merge)
           {
-            keys.push_back(key);
-            key_begin.push_back(q);
+            while (o < old_keys.size() &&
+                   (old_tri[o] < i ||
+                    (old_tri[o] == i && old_keys[o].group < key.group)))
+              ++o;
+            if (o < old_keys.size() && old_tri[o] == i &&
+                old_keys[o].group == key.group)
+              h = old_history[o];
+          }
+        else
+          {
             const auto it = std::lower_bound(old.begin(),
                                              old.end(),
                                              key,
                                              [](const auto &a, const Key &k) {
                                                return a.first < k;
                                              });
-            history.push_back(it != old.end() && !(key < it->first) ?
-                                old_history[it->second] :
-                                History());
+            if (it != old.end() && !(key < it->first))
+              h = old_history[it->second];
           }
+        history.push_back(h);
       }
     key_begin.push_back(cands.size());
+    keys_layout = search_.layout();
     pending.assign(keys.size(), Pending());
   }
 
@@ -546,6 +602,8 @@ namespace fdem
                   X[3 + i][0] = search_.px(s, tt.point[i]);
                   X[3 + i][1] = search_.py(s, tt.point[i]);
                 }
+              if (separated(X))
+                continue;
               const Law &law = laws[tc.owner * n_owners + tt.owner];
               PairForce  r;
               if (!pair_force(X, tc.free_edges, tt.free_edges, law.penalty, r))
@@ -1191,6 +1249,7 @@ namespace fdem
     // histories).
     prepared_for = static_cast<unsigned long>(-1);
     keys_for     = static_cast<unsigned long>(-1);
+    keys_layout  = static_cast<unsigned long>(-1);
     pending.assign(keys.size(), Pending());
   }
 } // namespace fdem

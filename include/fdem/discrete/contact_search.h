@@ -5,7 +5,6 @@
 
 #include <array>
 #include <cstdint>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -68,30 +67,30 @@ namespace fdem
     unsigned int
     add_rigid_point(double x, double y);
 
-    // The surface triangles of a body: every cell with a vertex on the
+    // The surface triangles of a body: every cell with a vertex on its
     // boundary (quadrilaterals split into two triangles), with its boundary
     // edges free. Interior cells cannot be reached by a surface that
-    // penetrates less than one layer of cells.
+    // penetrates less than one layer of cells. cell_group: per active cell,
+    // its group within the owner (group_of(owner, cell_group[c])); empty:
+    // all in group 0. A fracturable body keeps its surface, so that crack
+    // faces can be opened on it later (open_faces()).
     void
-    add_body(const Body &body);
+    add_body(const Body                      &body,
+             const std::vector<unsigned int> &cell_group  = {},
+             bool                             fracturable = false);
 
-    // The surface triangles of a body: cells that touch its boundary or a
-    // broken edge (vertex pairs of the body's triangulation, both sides of
-    // a crack), in the group of their fragment (cell_fragment per active
-    // cell; empty: all in fragment 0). Free edges are the boundary and
-    // broken edges.
-    std::vector<Triangle>
-    body_triangles(
-      const Body                                            &body,
-      const std::set<std::pair<unsigned int, unsigned int>> &broken_edges,
-      const std::vector<unsigned int> &cell_fragment) const;
-
-    // Hook for fracture and fragmentation: replaces the contact triangles
-    // of one owner, e.g. by the cells with a boundary edge or an edge on a
-    // broken interface (those edges free), each in the group of its
-    // fragment. Forces a rebuild of the candidate list at the next update.
+    // Hook for fracture and fragmentation: opens faces (cell, face) of the
+    // fracturable body `owner` (both sides of a broken interface). They
+    // become free edges; their cells become groups of their own; the cells
+    // around their vertices that had no contact triangle get one
+    // (appended: the indices of the other triangles do not change). Every
+    // other cell of the body takes the group of cell_group. The cost is
+    // proportional to the cells touched plus one flat pass over the body's
+    // triangles; the candidate list is rebuilt at the next update.
     void
-    set_triangles(unsigned int owner, const std::vector<Triangle> &triangles);
+    open_faces(unsigned int                                         owner,
+               const std::vector<std::pair<unsigned int, unsigned int>> &faces,
+               const std::vector<unsigned int> &cell_group);
 
     void
     add_triangles(const std::vector<Triangle> &triangles);
@@ -165,6 +164,13 @@ namespace fdem
     {
       return version_;
     }
+    // Changes whenever triangles are removed or reordered (a restart);
+    // between two changes the index of a triangle names the same cell.
+    unsigned long
+    layout() const
+    {
+      return layout_;
+    }
 
     // Checkpoints: the triangles (their order depends on when cracks
     // opened), the candidate list and the positions it was built at, so
@@ -177,6 +183,47 @@ namespace fdem
   private:
     void
     rebuild(const NodalState &s);
+
+    // What a body's surface needs to open faces: per cell its contact
+    // triangles (-1: none), the orientation of its halves, its free faces
+    // (bit f) and whether it is on a crack; per triangulation vertex
+    // whether it is on the surface, and its cells.
+    struct Surface
+    {
+      const Body                       *body;
+      std::vector<std::array<int, 2>>   tri;
+      std::vector<unsigned char>        flipped, free_faces, on_crack;
+      std::vector<unsigned char>        vertex_on_surface;
+      std::vector<unsigned int>         vertex_cells_start, vertex_cells;
+      unsigned int                      face_vertex[4][2]; // local vertices
+      unsigned int                      n_faces;
+      // Local vertices of half h of a cell: the triangle itself, or the
+      // two halves of a quadrilateral (deal.II numbers its vertices
+      // lexicographically).
+      static std::array<unsigned int, 3>
+      half(const unsigned int h, const bool simplex)
+      {
+        if (simplex)
+          return {{0, 1, 2}};
+        return h == 0 ? std::array<unsigned int, 3>{{0, 1, 3}} :
+                        std::array<unsigned int, 3>{{0, 3, 2}};
+      }
+    };
+    static Surface
+    make_surface(const Body &body);
+    // Contact triangle of half h of cell c (its group is left 0).
+    Triangle
+    make_triangle(const Surface &S, unsigned int c, unsigned int h) const;
+    // The triangles of a body's surface (cells with a vertex on it).
+    std::vector<Triangle>
+    surface_triangles(const Surface                   &S,
+                      const std::vector<unsigned int> &cell_group) const;
+    // Derives the surfaces' state from the triangles (after a restart).
+    void
+    resync_surfaces();
+
+    std::vector<Surface>                               surfaces;
+    unsigned long                                      layout_ = 0;
 
     unsigned int                                       n_nodes = 0;
     std::vector<double>                                rigid_x, rigid_y;
