@@ -530,7 +530,8 @@ namespace fdem
     // the forces are those of the serial loop, bit for bit, for any thread
     // count.
     const std::size_t n_chunks =
-      (keys.size() + parallel::chunk_size - 1) / parallel::chunk_size;
+      (keys.size() + parallel::contact_chunk_size - 1) /
+      parallel::contact_chunk_size;
     if (contact_chunks.size() < n_chunks)
       contact_chunks.resize(n_chunks);
     for (auto &c : contact_chunks)
@@ -565,7 +566,7 @@ namespace fdem
                         });
     const double *box      = tri_box.data();
     const auto    contacts = [&](const std::size_t k0, const std::size_t k1) {
-      ContactChunk &out = contact_chunks[k0 / parallel::chunk_size];
+      ContactChunk &out = contact_chunks[k0 / parallel::contact_chunk_size];
       out.k0            = k0;
       out.k1            = k1;
       std::vector<PairForce> pf;
@@ -767,7 +768,7 @@ namespace fdem
           pd.end = out.levers.size();
         }
     };
-    parallel::for_range(keys.size(), contacts);
+    parallel::for_range(keys.size(), contacts, parallel::contact_chunk_size);
 
     double *fx = s.fx.data(), *fy = s.fy.data();
     wall_adds.clear();

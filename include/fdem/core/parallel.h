@@ -28,26 +28,34 @@ namespace fdem
       return dealii::MultithreadInfo::n_threads();
     }
 
+    // Work items per chunk of the contact loop: a contact costs about a
+    // thousand times a node update, and a scene with a few hundred
+    // contacts must still spread them over the threads.
+    constexpr std::size_t contact_chunk_size = 32;
+
     // f(begin, end) over [0, n): one call when one thread runs (or n is
-    // small), else one call per chunk, chunks run by the task scheduler.
+    // one chunk), else one call per chunk of `chunk` items, chunks run by
+    // the task scheduler.
     template <typename Function>
     void
-    for_range(const std::size_t n, const Function &f)
+    for_range(const std::size_t n,
+              const Function   &f,
+              const std::size_t chunk = chunk_size)
     {
       if (n == 0)
         return;
-      if (n_threads() == 1 || n <= chunk_size)
+      if (n_threads() == 1 || n <= chunk)
         {
           f(std::size_t(0), n);
           return;
         }
-      const std::size_t n_chunks = (n + chunk_size - 1) / chunk_size;
+      const std::size_t n_chunks = (n + chunk - 1) / chunk;
       dealii::parallel::apply_to_subranges(
         std::size_t(0),
         n_chunks,
         [&](const std::size_t c0, const std::size_t c1) {
           for (std::size_t c = c0; c < c1; ++c)
-            f(c * chunk_size, std::min(n, (c + 1) * chunk_size));
+            f(c * chunk, std::min(n, (c + 1) * chunk));
         },
         1);
     }
