@@ -170,10 +170,14 @@ namespace fdem
                     throw InputError(
                       file + ": bodies '" + bodies[a.body]->parameters.name +
                       "' and '" + bodies[q.body]->parameters.name +
-                      "' overlap at the start: cell " +
-                      std::to_string(a.index) + " of '" +
-                      bodies[a.body]->parameters.name + "' and cell " +
-                      std::to_string(q.index) + " of '" +
+                      "' overlap at the start: element " +
+                      std::to_string(
+                        bodies[a.body]->cell_element_tag[a.index]) +
+                      " of '" + bodies[a.body]->parameters.name +
+                      "' and element " +
+                      std::to_string(
+                        bodies[q.body]->cell_element_tag[q.index]) +
+                      " of '" +
                       bodies[q.body]->parameters.name + "' near " + where +
                       "; bodies may touch along lines but not overlap "
                       "(check the mesh or the placement of the bodies)");
@@ -1056,7 +1060,12 @@ namespace fdem
             cx += s.x[block.nodes[cell * npc + i]] / npc;
             cy += s.y[block.nodes[cell * npc + i]] / npc;
           }
-        throw RunError("element " + std::to_string(cell) + " of " +
+        // Named by its Gmsh element tag (the body orders its cells along
+        // a space-filling curve).
+        throw RunError("element " +
+                       std::to_string(
+                         m.bodies[block.body]->cell_element_tag[cell]) +
+                       " of " +
                        body_name(block.body) +
                        " inverted (det F = " + std::to_string(J) + ") at " +
                        where(cx, cy) + " " + when +

@@ -9,6 +9,8 @@
 #include <fdem/fe/body.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -28,6 +30,47 @@ namespace fdem
           a += p[0] * q[1] - q[0] * p[1];
         }
       return 0.5 * a;
+    }
+
+    // The cells' order along a Z-order curve through their centres, on a
+    // 2^16 x 2^16 grid over the region's bounding box (ties keep the
+    // mesh order).
+    std::vector<std::size_t>
+    spatial_order(const SceneMesh                              &mesh,
+                  const std::vector<std::vector<unsigned int>> &cells)
+    {
+      std::vector<std::array<double, 2>> centre(cells.size(), {{0, 0}});
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        {
+          for (const unsigned int p : cells[k])
+            for (unsigned int d = 0; d < 2; ++d)
+              centre[k][d] += mesh.points[p][d] / cells[k].size();
+          for (unsigned int d = 0; d < 2; ++d)
+            {
+              lo[d] = std::min(lo[d], centre[k][d]);
+              hi[d] = std::max(hi[d], centre[k][d]);
+            }
+        }
+      const double span = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
+      std::vector<std::pair<std::uint32_t, std::size_t>> key(cells.size());
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        {
+          std::uint32_t z = 0;
+          for (unsigned int d = 0; d < 2; ++d)
+            {
+              const auto q = static_cast<std::uint32_t>(
+                std::min(65535., (centre[k][d] - lo[d]) / span * 65536.));
+              for (unsigned int b = 0; b < 16; ++b)
+                z |= ((q >> b) & 1u) << (2 * b + d);
+            }
+          key[k] = {z, k};
+        }
+      std::sort(key.begin(), key.end());
+      std::vector<std::size_t> order(cells.size());
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        order[k] = key[k].second;
+      return order;
     }
   } // namespace
 
@@ -77,12 +120,21 @@ namespace fdem
           throw InputError(s.str());
         }
 
+    // Cells in the order of their centres along a Z-order (Morton) curve,
+    // and vertices and nodes numbered as the cells first reach them: cells
+    // near in space are near in memory, and so are their nodes. A mesher's
+    // own order can be far from that; every loop of the step then jumps
+    // through the nodal arrays, and with two threads each core mostly reads
+    // nodes the other one wrote (measured on the planar slide: twice the
+    // time per cell with two threads than with one, before this order).
+    const std::vector<std::size_t> order = spatial_order(mesh, region.cells);
+
     // Vertices of this body only.
     point_vertex.assign(mesh.points.size(),
                         dealii::numbers::invalid_unsigned_int);
     std::vector<dealii::Point<2>> vertices;
-    for (const auto &c : region.cells)
-      for (const unsigned int p : c)
+    for (const std::size_t k : order)
+      for (const unsigned int p : region.cells[k])
         if (point_vertex[p] == dealii::numbers::invalid_unsigned_int)
           {
             point_vertex[p] = vertices.size();
@@ -93,7 +145,7 @@ namespace fdem
     std::vector<dealii::CellData<2>> cells(region.cells.size());
     for (std::size_t k = 0; k < region.cells.size(); ++k)
       {
-        std::vector<unsigned int> c = region.cells[k];
+        std::vector<unsigned int> c = region.cells[order[k]];
         if (sign < 0)
           std::reverse(c.begin(), c.end());
         cells[k].vertices.resize(nv);
@@ -131,7 +183,7 @@ namespace fdem
         if (cell->center().distance(centres[k]) >
             1e-9 * (1 + centres[k].norm()))
           throw InputError(where + ": internal error, cell order changed");
-        cell_element_tag[k] = region.element_tags[k];
+        cell_element_tag[k] = region.element_tags[order[k]];
       }
 
     if (simplex)
