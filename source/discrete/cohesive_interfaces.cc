@@ -383,14 +383,19 @@ namespace fdem
       list.clear();
     // Interface forces into the buffer (threads never write to one node),
     // then a gather per node in the order of the interfaces.
-    parallel::for_range(active.size(),
-                        [&](const std::size_t k0, const std::size_t k1) {
-                          interface_forces(s, grow, k0, k1);
-                        });
-    parallel::for_range(incidence.n_nodes(),
-                        [&](const std::size_t i0, const std::size_t i1) {
-                          gather_forces(s, i0, i1);
-                        });
+    if (parallel::n_threads() == 1)
+      interface_forces<true>(s, grow, 0, active.size());
+    else
+      {
+        parallel::for_range(active.size(),
+                            [&](const std::size_t k0, const std::size_t k1) {
+                              interface_forces<false>(s, grow, k0, k1);
+                            });
+        parallel::for_range(incidence.n_nodes(),
+                            [&](const std::size_t i0, const std::size_t i1) {
+                              gather_forces(s, i0, i1);
+                            });
+      }
     if (grow)
       {
         newly_damaged.clear();
@@ -399,8 +404,9 @@ namespace fdem
       }
   }
 
+  template <bool direct>
   void
-  CohesiveInterfaces::interface_forces(const NodalState &s,
+  CohesiveInterfaces::interface_forces(NodalState       &s,
                                        const bool        grow,
                                        const std::size_t k0,
                                        const std::size_t k1)
@@ -409,6 +415,30 @@ namespace fdem
     const double *y     = s.y.data();
     double       *bx    = buffer_x.data();
     double       *by    = buffer_y.data();
+    double       *fx    = s.fx.data();
+    double       *fy    = s.fy.data();
+    // Slot 4 i + j of interface i acts on node nd[j] (j = 0, 1: cell a;
+    // 2, 3: cell b), the force of end e on a_e and its opposite on b_e.
+    const auto put = [&](const unsigned int  i,
+                         const unsigned int *nd,
+                         const unsigned int  e,
+                         const double        gx,
+                         const double        gy) {
+      if constexpr (direct)
+        {
+          fx[nd[e]] += gx;
+          fy[nd[e]] += gy;
+          fx[nd[2 + e]] += -gx;
+          fy[nd[2 + e]] += -gy;
+        }
+      else
+        {
+          bx[4 * i + e]     = gx;
+          by[4 * i + e]     = gy;
+          bx[4 * i + 2 + e] = -gx;
+          by[4 * i + 2 + e] = -gy;
+        }
+    };
     auto         &newly = newly_damaged_per_chunk[k0 / parallel::chunk_size];
     for (std::size_t k = k0; k < k1; ++k)
       {
@@ -434,12 +464,11 @@ namespace fdem
                   {
                     const double fo   = bd.k_n * kin.o[e];
                     const double fs   = bd.k_t * kin.s[e];
-                    const double gx   = fo * kin.nx + fs * kin.tx;
-                    const double gy   = fo * kin.ny + fs * kin.ty;
-                    bx[4 * i + e]     = gx;
-                    by[4 * i + e]     = gy;
-                    bx[4 * i + 2 + e] = -gx;
-                    by[4 * i + 2 + e] = -gy;
+                    put(i,
+                        nd,
+                        e,
+                        fo * kin.nx + fs * kin.tx,
+                        fo * kin.ny + fs * kin.ty);
                   }
                 continue;
               }
@@ -483,14 +512,11 @@ namespace fdem
             }
         const double w = 0.5 * length[i];
         for (unsigned int e = 0; e < 2; ++e)
-          {
-            const double gx   = w * (sg[e] * kin.nx + ta[e] * kin.tx);
-            const double gy   = w * (sg[e] * kin.ny + ta[e] * kin.ty);
-            bx[4 * i + e]     = gx;
-            by[4 * i + e]     = gy;
-            bx[4 * i + 2 + e] = -gx;
-            by[4 * i + 2 + e] = -gy;
-          }
+          put(i,
+              nd,
+              e,
+              w * (sg[e] * kin.nx + ta[e] * kin.tx),
+              w * (sg[e] * kin.ny + ta[e] * kin.ty));
       }
   }
 
@@ -508,9 +534,8 @@ namespace fdem
         for (unsigned int j = incidence.begin[i]; j < incidence.begin[i + 1];
              ++j)
           {
+            // A broken interface's slots hold zeros (end_step(), load()).
             const unsigned int slot = incidence.slots[j];
-            if (state[slot / 4] == broken_state)
-              continue;
             fx += bx[slot];
             fy += by[slot];
           }
@@ -563,6 +588,9 @@ namespace fdem
             broken_length += length[i];
             broken_list.push_back(i);
             any_broken = true;
+            // No force from now on: the gather adds its slots unchecked.
+            std::fill_n(buffer_x.begin() + 4 * i, 4, 0.);
+            std::fill_n(buffer_y.begin() + 4 * i, 4, 0.);
           }
       }
     if (any_broken)
@@ -710,5 +738,10 @@ namespace fdem
     trial.assign(2 * n, PointState());
     newly_damaged.clear();
     have_trial = false;
+    for (const unsigned int i : broken_list)
+      {
+        std::fill_n(buffer_x.begin() + 4 * i, 4, 0.);
+        std::fill_n(buffer_y.begin() + 4 * i, 4, 0.);
+      }
   }
 } // namespace fdem

@@ -231,12 +231,13 @@ namespace fdem
              bool         grow,
              PointState  &p) const;
 
-    // Forces of the active interfaces [k0, k1) into the buffer.
+    // Forces of the active interfaces [k0, k1) into the buffer, or, on one
+    // thread (direct), straight onto the nodes: that adds the same terms
+    // in the same order as the gather (increasing interface index per
+    // node), so the results are the same, bit for bit.
+    template <bool direct>
     void
-    interface_forces(const NodalState &s,
-                     bool              grow,
-                     std::size_t       k0,
-                     std::size_t       k1);
+    interface_forces(NodalState &s, bool grow, std::size_t k0, std::size_t k1);
     // Adds the buffered forces of unbroken interfaces to the nodes
     // first_node + [i0, i1), in the order of the interfaces.
     void
