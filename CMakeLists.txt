@@ -32,11 +32,13 @@ deal_ii_setup_target(fdem)
 if(FDEM_NATIVE)
   target_compile_options(fdem PUBLIC -march=native)
 endif()
-# The cohesive forces go onto the nodes straight on one thread and through
-# a buffer on several: without contraction into fused multiply-adds both
-# ways round the same, so the results stay bit-identical across thread
-# counts (tests/core/threads_determinism).
-set_source_files_properties(${CMAKE_SOURCE_DIR}/source/discrete/cohesive_interfaces.cc
+# The continuum and cohesive forces go onto the nodes straight on one
+# thread and through a buffer on several: without contraction into fused
+# multiply-adds both ways round the same, so the results stay bit-identical
+# across thread counts (tests/core/threads_determinism).
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/source/discrete/cohesive_interfaces.cc
+  ${CMAKE_SOURCE_DIR}/source/fe/continuum_forces.cc
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # The per-step kernels gain from -O3 over deal.II's -O2.

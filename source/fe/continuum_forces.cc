@@ -76,7 +76,8 @@ namespace fdem
 
     // Cells [e0, e1) of a triangle block. Without a buffer (bx == nullptr)
     // the forces are added to the nodes directly, which is safe from
-    // several threads when no two cells share a node (fracturable bodies);
+    // several threads when no two cells share a node (fracturable bodies),
+    // and on one thread;
     // with one, cell e writes what it adds to its nodes 0, 1, 2 into
     // slots 3e, 3e + 1, 3e + 2 for gather_forces().
     template <bool viscous>
@@ -150,12 +151,13 @@ namespace fdem
       return dissipation_rate;
     }
 
-    // Cells [e0, e1) of any block, always into the buffer: what point q of
-    // cell e adds to its node k goes to slot (nq e + q) nn + k.
+    // Cells [e0, e1) of any block: what point q of cell e adds to its node
+    // k goes to slot (nq e + q) nn + k of the buffer, or straight to the
+    // node (bx == nullptr: one thread).
     template <bool viscous>
     double
     general_forces(const ContinuumForces::Block &blk,
-                   const NodalState             &s,
+                   NodalState                   &s,
                    const std::size_t             e0,
                    const std::size_t             e1,
                    double                       *bx,
@@ -201,10 +203,20 @@ namespace fdem
               const double A = blk.JxW[nq * e + q];
               for (unsigned int k = 0; k < nn; ++k)
                 {
-                  bx[(nq * e + q) * nn + k] =
+                  const double gx =
                     -(A * (P[0] * g[2 * k] + P[1] * g[2 * k + 1]));
-                  by[(nq * e + q) * nn + k] =
+                  const double gy =
                     -(A * (P[2] * g[2 * k] + P[3] * g[2 * k + 1]));
+                  if (bx == nullptr)
+                    {
+                      s.fx[nd[k]] += gx;
+                      s.fy[nd[k]] += gy;
+                    }
+                  else
+                    {
+                      bx[(nq * e + q) * nn + k] = gx;
+                      by[(nq * e + q) * nn + k] = gy;
+                    }
                 }
               if constexpr (viscous)
                 dissipation_rate += A * power;
@@ -356,9 +368,14 @@ namespace fdem
     double rate = 0;
     for (auto &blk : blocks_)
       {
-        const bool tri   = blk.n_q == 1 && blk.nodes_per_cell == 3;
-        double    *bx    = blk.buffered ? blk.buffer_x.data() : nullptr;
-        double    *by    = blk.buffered ? blk.buffer_y.data() : nullptr;
+        const bool tri = blk.n_q == 1 && blk.nodes_per_cell == 3;
+        // On one thread the cells add to their nodes straight: in the
+        // order of the cells, as the gather adds the buffer, so the
+        // results are the same bit for bit (the file is compiled without
+        // FMA contraction, which would fuse one way and not the other).
+        const bool buffer = blk.buffered && parallel::n_threads() > 1;
+        double    *bx     = buffer ? blk.buffer_x.data() : nullptr;
+        double    *by     = buffer ? blk.buffer_y.data() : nullptr;
         const auto cells = [&](const std::size_t e0, const std::size_t e1) {
           if (blk.eta > 0)
             return tri ? triangle_forces<true>(blk, s, e0, e1, bx, by) :
@@ -372,7 +389,7 @@ namespace fdem
           rate += parallel::sum_over_chunks(blk.n_cells(), cells);
         else
           parallel::for_range(blk.n_cells(), cells);
-        if (blk.buffered)
+        if (buffer)
           parallel::for_range(blk.incidence.n_nodes(),
                               [&](const std::size_t i0, const std::size_t i1) {
                                 gather_forces(blk, s, i0, i1);
