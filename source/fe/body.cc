@@ -32,16 +32,21 @@ namespace fdem
       return 0.5 * a;
     }
 
-    // The cells' order along a Z-order curve through their centres, on a
-    // 2^16 x 2^16 grid over the region's bounding box (ties keep the
-    // mesh order).
+    // The order in which a body numbers its cells: the mesh's own if
+    // consecutive cells are neighbours already (a mean step between their
+    // centres of at most twice the mean cell size: structured meshes),
+    // else the order of their centres along a Hilbert curve on a
+    // 2^16 x 2^16 grid over the region's bounding box. Gmsh's order for an
+    // unstructured mesh steps 20-25 cell sizes on average (the planar
+    // slide's bodies); the curve's, 1.2-1.6.
     std::vector<std::size_t>
     spatial_order(const SceneMesh                              &mesh,
                   const std::vector<std::vector<unsigned int>> &cells)
     {
-      std::vector<std::array<double, 2>> centre(cells.size(), {{0, 0}});
-      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-      for (std::size_t k = 0; k < cells.size(); ++k)
+      const std::size_t                  n = cells.size();
+      std::vector<std::array<double, 2>> centre(n, {{0, 0}});
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300}, area = 0;
+      for (std::size_t k = 0; k < n; ++k)
         {
           for (const unsigned int p : cells[k])
             for (unsigned int d = 0; d < 2; ++d)
@@ -51,24 +56,49 @@ namespace fdem
               lo[d] = std::min(lo[d], centre[k][d]);
               hi[d] = std::max(hi[d], centre[k][d]);
             }
+          area += std::abs(signed_area(mesh, cells[k]));
         }
+      std::vector<std::size_t> order(n);
+      for (std::size_t k = 0; k < n; ++k)
+        order[k] = k;
+      double step = 0;
+      for (std::size_t k = 1; k < n; ++k)
+        step += std::hypot(centre[k][0] - centre[k - 1][0],
+                           centre[k][1] - centre[k - 1][1]);
+      if (n < 2 || step / (n - 1) <= 2 * std::sqrt(area / n))
+        return order;
+
       const double span = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
-      std::vector<std::pair<std::uint32_t, std::size_t>> key(cells.size());
-      for (std::size_t k = 0; k < cells.size(); ++k)
+      constexpr std::uint32_t side = 1u << 16;
+      std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
+      for (std::size_t k = 0; k < n; ++k)
         {
-          std::uint32_t z = 0;
+          std::uint32_t q[2];
           for (unsigned int d = 0; d < 2; ++d)
+            q[d] = static_cast<std::uint32_t>(std::min(
+              side - 1., (centre[k][d] - lo[d]) / span * double(side)));
+          // Distance along the Hilbert curve (the classic xy -> d walk
+          // from the largest quadrant down, rotating as it goes).
+          std::uint32_t x = q[0], y = q[1];
+          std::uint64_t h = 0;
+          for (std::uint32_t s = side / 2; s > 0; s /= 2)
             {
-              const auto q = static_cast<std::uint32_t>(
-                std::min(65535., (centre[k][d] - lo[d]) / span * 65536.));
-              for (unsigned int b = 0; b < 16; ++b)
-                z |= ((q >> b) & 1u) << (2 * b + d);
+              const std::uint32_t rx = (x & s) > 0, ry = (y & s) > 0;
+              h += std::uint64_t(s) * s * ((3 * rx) ^ ry);
+              if (ry == 0)
+                {
+                  if (rx == 1)
+                    {
+                      x = side - 1 - x;
+                      y = side - 1 - y;
+                    }
+                  std::swap(x, y);
+                }
             }
-          key[k] = {z, k};
+          key[k] = {h, k};
         }
       std::sort(key.begin(), key.end());
-      std::vector<std::size_t> order(cells.size());
-      for (std::size_t k = 0; k < cells.size(); ++k)
+      for (std::size_t k = 0; k < n; ++k)
         order[k] = key[k].second;
       return order;
     }
@@ -120,13 +150,12 @@ namespace fdem
           throw InputError(s.str());
         }
 
-    // Cells in the order of their centres along a Z-order (Morton) curve,
-    // and vertices and nodes numbered as the cells first reach them: cells
-    // near in space are near in memory, and so are their nodes. A mesher's
-    // own order can be far from that; every loop of the step then jumps
-    // through the nodal arrays, and with two threads each core mostly reads
-    // nodes the other one wrote (measured on the planar slide: twice the
-    // time per cell with two threads than with one, before this order).
+    // Cells in an order where neighbours in space are near in memory (the
+    // mesh's own if it is, else along a Hilbert curve), and vertices and
+    // nodes numbered as the cells first reach them. In a mesher's order
+    // that jumps about, every loop of the step jumps through the nodal
+    // arrays, and with two threads each core mostly reads nodes the other
+    // one wrote (the planar slide ran slower on two threads than on one).
     const std::vector<std::size_t> order = spatial_order(mesh, region.cells);
 
     // Vertices of this body only.
