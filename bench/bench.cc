@@ -10,9 +10,11 @@
 //                                  ones); SCENE: elastic, fracturable,
 //                                  cracked, rubble, planar_slide, rockfall
 //   fdem_bench --scene SCENE N TRIANGLE_STEPS   one row, in this process
+//   fdem_bench --fork-join      the cost of one parallel loop (1, 2 threads)
 //   FDEM_BENCH_THREADS=N: every window with N threads, each printed
 #include <deal.II/base/multithread_info.h>
 
+#include <fdem/core/parallel.h>
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/fragments.h>
@@ -304,12 +306,53 @@ namespace
         }
     return best;
   }
+
+  // What handing a loop to the task scheduler costs: a node-update-like
+  // loop over n items through fdem::parallel::for_range, best of 3 runs of
+  // 2000 loops, with 1 and 2 threads.
+  void
+  fork_join()
+  {
+    for (const std::size_t n : {4096u, 30000u, 200000u})
+      {
+        std::vector<double> a(n, 1.), b(n, 2.);
+        double              us[2] = {1e300, 1e300};
+        for (unsigned int r = 0; r < 6; ++r)
+          {
+            const unsigned int threads = 1 + r % 2;
+            dealii::MultithreadInfo::set_thread_limit(threads);
+            const auto t0 = std::chrono::steady_clock::now();
+            for (unsigned int k = 0; k < 2000; ++k)
+              fdem::parallel::for_range(
+                n, [&](const std::size_t i0, const std::size_t i1) {
+                  for (std::size_t i = i0; i < i1; ++i)
+                    a[i] = 0.999 * a[i] + 1e-3 * b[i];
+                });
+            const double t = std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - t0)
+                               .count() /
+                             2000 * 1e6;
+            us[threads - 1] = std::min(us[threads - 1], t);
+          }
+        std::printf("parallel loop over %zu items: %.2f us on 1 thread, "
+                    "%.2f us on 2 (checksum %.3g)\n",
+                    n,
+                    us[0],
+                    us[1],
+                    a[n / 2]);
+      }
+  }
 } // namespace
 
 int
 main(int argc, char **argv)
 {
   fdem::Session session(argc, argv);
+  if (argc == 2 && std::string(argv[1]) == "--fork-join")
+    {
+      fork_join();
+      return 0;
+    }
   if (argc == 5 && std::string(argv[1]) == "--scene")
     {
       time_scene(argv[2], std::atoi(argv[3]), std::atof(argv[4]));
