@@ -1,3 +1,4 @@
+#include <fdem/core/parallel.h>
 #include <fdem/discrete/contact_search.h>
 #include <fdem/fe/body.h>
 #include <fdem/io/checkpoint.h>
@@ -376,57 +377,69 @@ namespace fdem
         head[cell_of[i]] = i;
       }
     // Centres of two overlapping boxes are less than h apart in x and in
-    // y, so the partner is in one of the 3 x 3 cells around.
-    std::vector<std::pair<unsigned int, unsigned int>> found;
-    for (std::size_t i = 0; i < nt; ++i)
-      {
-        const unsigned int ix = cell_of[i] % nx, iy = cell_of[i] / nx;
-        const auto        &ti = triangles_[i];
-        for (unsigned int jy = (iy > 0 ? iy - 1 : 0);
-             jy <= std::min(ny - 1, iy + 1);
-             ++jy)
-          for (unsigned int jx = (ix > 0 ? ix - 1 : 0);
-               jx <= std::min(nx - 1, ix + 1);
-               ++jx)
-            for (unsigned int j = head[jy * nx + jx]; j != none; j = next[j])
-              {
-                if (j <= i)
-                  continue;
-                const auto &tj = triangles_[j];
-                if (ti.group == tj.group || (ti.rigid && tj.rigid))
-                  continue;
-                if (box[4 * i] > box[4 * j + 1] ||
-                    box[4 * j] > box[4 * i + 1] ||
-                    box[4 * i + 2] > box[4 * j + 3] ||
-                    box[4 * j + 2] > box[4 * i + 3])
-                  continue;
-                if (ti.group < tj.group)
-                  found.emplace_back(i, j);
-                else
-                  found.emplace_back(j, i);
-              }
-      }
+    // y, so the partner is in one of the 3 x 3 cells around. Each chunk of
+    // first triangles lists its pairs (on the threads); the order of the
+    // lists does not matter, the sort below fixes the order of the result.
+    const std::size_t n_chunks =
+      (nt + parallel::chunk_size - 1) / parallel::chunk_size;
+    std::vector<std::vector<std::pair<unsigned int, unsigned int>>> found(
+      n_chunks);
+    parallel::for_range(nt, [&](const std::size_t i0, const std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i)
+        {
+          auto              &out = found[i / parallel::chunk_size];
+          const unsigned int ix = cell_of[i] % nx, iy = cell_of[i] / nx;
+          const auto        &ti = triangles_[i];
+          for (unsigned int jy = (iy > 0 ? iy - 1 : 0);
+               jy <= std::min(ny - 1, iy + 1);
+               ++jy)
+            for (unsigned int jx = (ix > 0 ? ix - 1 : 0);
+                 jx <= std::min(nx - 1, ix + 1);
+                 ++jx)
+              for (unsigned int j = head[jy * nx + jx]; j != none; j = next[j])
+                {
+                  if (j <= i)
+                    continue;
+                  const auto &tj = triangles_[j];
+                  if (ti.group == tj.group || (ti.rigid && tj.rigid))
+                    continue;
+                  if (box[4 * i] > box[4 * j + 1] ||
+                      box[4 * j] > box[4 * i + 1] ||
+                      box[4 * i + 2] > box[4 * j + 3] ||
+                      box[4 * j + 2] > box[4 * i + 3])
+                    continue;
+                  if (ti.group < tj.group)
+                    out.emplace_back(i, j);
+                  else
+                    out.emplace_back(j, i);
+                }
+        }
+    });
     // Order by first triangle (counting sort), then by the group of the
     // second within the short run of each first triangle.
     std::vector<unsigned int> start(nt + 1, 0);
-    for (const auto &p : found)
-      ++start[p.first + 1];
+    for (const auto &list : found)
+      for (const auto &p : list)
+        ++start[p.first + 1];
     for (std::size_t i = 0; i < nt; ++i)
       start[i + 1] += start[i];
-    candidates_.resize(found.size());
+    candidates_.resize(start[nt]);
     {
       std::vector<unsigned int> pos(start.begin(), start.end() - 1);
-      for (const auto &p : found)
-        candidates_[pos[p.first]++] = p;
+      for (const auto &list : found)
+        for (const auto &p : list)
+          candidates_[pos[p.first]++] = p;
     }
-    for (std::size_t i = 0; i < nt; ++i)
-      std::sort(candidates_.begin() + start[i],
-                candidates_.begin() + start[i + 1],
-                [this](const auto &a, const auto &b) {
-                  const std::uint64_t ga = triangles_[a.second].group;
-                  const std::uint64_t gb = triangles_[b.second].group;
-                  return ga < gb || (ga == gb && a.second < b.second);
-                });
+    parallel::for_range(nt, [&](const std::size_t i0, const std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i)
+        std::sort(candidates_.begin() + start[i],
+                  candidates_.begin() + start[i + 1],
+                  [this](const auto &a, const auto &b) {
+                    const std::uint64_t ga = triangles_[a.second].group;
+                    const std::uint64_t gb = triangles_[b.second].group;
+                    return ga < gb || (ga == gb && a.second < b.second);
+                  });
+    });
   }
 
   void
