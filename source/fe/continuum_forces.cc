@@ -87,7 +87,8 @@ namespace fdem
                     const std::size_t             e0,
                     const std::size_t             e1,
                     double                       *bx,
-                    double                       *by)
+                    double                       *by,
+                    const unsigned char          *defer = nullptr)
     {
       const unsigned int *nd = blk.nodes.data();
       const double       *g  = blk.grad.data();
@@ -127,7 +128,26 @@ namespace fdem
           const double f1y = A * (P[2] * g1x + P[3] * g1y);
           const double f2x = A * (P[0] * g2x + P[1] * g2y);
           const double f2y = A * (P[2] * g2x + P[3] * g2y);
-          if (bx == nullptr)
+          if (defer != nullptr)
+            {
+              // Straight to the nodes this run touches first, else to the
+              // slot for the pass after the runs.
+              const double gx[3] = {f1x + f2x, -f1x, -f2x};
+              const double gy[3] = {f1y + f2y, -f1y, -f2y};
+              const unsigned int n[3] = {n0, n1, n2};
+              for (unsigned int k = 0; k < 3; ++k)
+                if (defer[3 * e + k])
+                  {
+                    bx[3 * e + k] = gx[k];
+                    by[3 * e + k] = gy[k];
+                  }
+                else
+                  {
+                    fx[n[k]] += gx[k];
+                    fy[n[k]] += gy[k];
+                  }
+            }
+          else if (bx == nullptr)
             {
               fx[n1] -= f1x;
               fy[n1] -= f1y;
@@ -161,7 +181,8 @@ namespace fdem
                    const std::size_t             e0,
                    const std::size_t             e1,
                    double                       *bx,
-                   double                       *by)
+                   double                       *by,
+                   const unsigned char          *defer = nullptr)
     {
       const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
       double             dissipation_rate = 0;
@@ -207,15 +228,16 @@ namespace fdem
                     -(A * (P[0] * g[2 * k] + P[1] * g[2 * k + 1]));
                   const double gy =
                     -(A * (P[2] * g[2 * k] + P[3] * g[2 * k + 1]));
-                  if (bx == nullptr)
+                  const std::size_t slot = (nq * e + q) * nn + k;
+                  if (bx == nullptr || (defer != nullptr && !defer[slot]))
                     {
                       s.fx[nd[k]] += gx;
                       s.fy[nd[k]] += gy;
                     }
                   else
                     {
-                      bx[(nq * e + q) * nn + k] = gx;
-                      by[(nq * e + q) * nn + k] = gy;
+                      bx[slot] = gx;
+                      by[slot] = gy;
                     }
                 }
               if constexpr (viscous)
@@ -362,6 +384,41 @@ namespace fdem
     blocks_.push_back(std::move(blk));
   }
 
+  namespace
+  {
+    // Cuts a block into P runs of cells and marks the slots whose node a
+    // lower run touched first (see Block::deferred).
+    void
+    split(ContinuumForces::Block &blk, const unsigned int P)
+    {
+      const std::size_t  n  = blk.n_cells();
+      const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
+      blk.split_for         = P;
+      blk.run_begin.resize(P + 1);
+      for (unsigned int r = 0; r <= P; ++r)
+        blk.run_begin[r] = n * r / P;
+      const unsigned int        none = std::numeric_limits<unsigned int>::max();
+      std::vector<unsigned int> first_run(blk.incidence.n_nodes(), none);
+      blk.deferred.assign(blk.buffer_x.size(), 0);
+      blk.deferred_slots.assign(P, {});
+      for (unsigned int r = 0; r < P; ++r)
+        for (std::size_t e = blk.run_begin[r]; e < blk.run_begin[r + 1]; ++e)
+          for (unsigned int q = 0; q < nq; ++q)
+            for (unsigned int k = 0; k < nn; ++k)
+              {
+                const unsigned int i = blk.nodes[nn * e + k] - blk.first_node;
+                if (first_run[i] == none)
+                  first_run[i] = r;
+                if (first_run[i] != r)
+                  {
+                    const unsigned int slot = (nq * e + q) * nn + k;
+                    blk.deferred[slot]      = 1;
+                    blk.deferred_slots[r].push_back(slot);
+                  }
+              }
+    }
+  } // namespace
+
   void
   ContinuumForces::add_forces(NodalState &s, const double dt)
   {
@@ -373,7 +430,44 @@ namespace fdem
         // order of the cells, as the gather adds the buffer, so the
         // results are the same bit for bit (the file is compiled without
         // FMA contraction, which would fuse one way and not the other).
-        const bool buffer = blk.buffered && parallel::n_threads() > 1;
+        const unsigned int P = parallel::n_threads();
+        // An elastic block on several threads: one run of cells per
+        // thread, straight to the nodes but for the few deferred slots
+        // (a viscous block sums its power chunk by chunk and keeps the
+        // buffer, as does a block of less than two chunks a thread).
+        if (blk.buffered && P > 1 && blk.eta == 0 &&
+            blk.n_cells() >= 2 * P * parallel::chunk_size)
+          {
+            if (blk.split_for != P)
+              split(blk, P);
+            double *bx = blk.buffer_x.data(), *by = blk.buffer_y.data();
+            const unsigned char *defer = blk.deferred.data();
+            parallel::for_range(
+              P,
+              [&](const std::size_t r0, const std::size_t r1) {
+                for (std::size_t r = r0; r < r1; ++r)
+                  {
+                    const std::size_t e0 = blk.run_begin[r],
+                                      e1 = blk.run_begin[r + 1];
+                    if (tri)
+                      triangle_forces<false>(blk, s, e0, e1, bx, by, defer);
+                    else
+                      general_forces<false>(blk, s, e0, e1, bx, by, defer);
+                  }
+              },
+              1);
+            const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
+            for (unsigned int r = 1; r < P; ++r)
+              for (const unsigned int slot : blk.deferred_slots[r])
+                {
+                  const unsigned int node =
+                    blk.nodes[nn * (slot / (nn * nq)) + slot % nn];
+                  s.fx[node] += bx[slot];
+                  s.fy[node] += by[slot];
+                }
+            continue;
+          }
+        const bool buffer = blk.buffered && P > 1;
         double    *bx     = buffer ? blk.buffer_x.data() : nullptr;
         double    *by     = buffer ? blk.buffer_y.data() : nullptr;
         const auto cells = [&](const std::size_t e0, const std::size_t e1) {

@@ -89,15 +89,21 @@ main(int argc, char **argv)
                    bit_identical(one, two));
   }
 
+  // Viscous blocks go through the buffer and the gather on two threads;
+  // elastic ones of at least two chunks per thread in one run of cells per
+  // thread, straight to the nodes but for the deferred slots.
+  for (const bool viscous : {true, false})
   for (const bool quads : {false, true})
     {
       fdem_test::write_text("block.geo",
-                            fdem_test::rectangle_geo(6, 4, 60, 40, quads));
+                            viscous ?
+                              fdem_test::rectangle_geo(6, 4, 60, 40, quads) :
+                              fdem_test::rectangle_geo(6, 4, 120, 80, quads));
       const std::string prm_text =
         "subsection Scene\n set Mesh file = block.geo\nend\n"
         "subsection Bodies\n set Names = rock\nend\n"
         "subsection Body rock\n set Kind = elastic\n"
-        " set Viscosity = 1e5\nend\n"
+        " set Viscosity = " + std::string(viscous ? "1e5" : "0") + "\nend\n"
         "subsection Boundaries\n set Names = bottom\nend\n"
         "subsection Boundary bottom\n set Type = fixed\nend\n"
         "subsection Initial state\n set Static solve = false\nend\n";
@@ -108,7 +114,9 @@ main(int argc, char **argv)
       };
       const Result      one  = run(prm, 1, 500, kick);
       const Result      two  = run(prm, 2, 500, kick);
-      const std::string name = quads ? "elastic quads" : "elastic triangles";
+      const std::string name =
+        std::string(viscous ? "viscous " : "elastic ") +
+        (quads ? "quads" : "triangles");
       log.check_true(name + ": 1 and 2 threads bit-identical",
                      bit_identical(one, two));
     }

@@ -85,6 +85,15 @@ namespace fdem
       unsigned int            first_node = 0;
       parallel::NodeIncidence incidence;
       std::vector<double>     buffer_x, buffer_y;
+      // On P > 1 threads an elastic block is cut into P runs of cells, one
+      // per thread; a cell adds to a node straight if its run is the first
+      // to touch the node, else it writes the slot (deferred) and the
+      // deferred slots are added after the runs, run by run in slot order:
+      // each node sums its terms in the serial order.
+      unsigned int                           split_for = 0; // P, 0: none
+      std::vector<unsigned int>              run_begin;     // P + 1 cells
+      std::vector<unsigned char>             deferred;      // per slot
+      std::vector<std::vector<unsigned int>> deferred_slots; // per run
       unsigned int
       n_cells() const
       {
