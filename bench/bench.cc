@@ -323,11 +323,12 @@ namespace
             dealii::MultithreadInfo::set_thread_limit(threads);
             const auto t0 = std::chrono::steady_clock::now();
             for (unsigned int k = 0; k < 2000; ++k)
-              fdem::parallel::for_range(
-                n, [&](const std::size_t i0, const std::size_t i1) {
-                  for (std::size_t i = i0; i < i1; ++i)
-                    a[i] = 0.999 * a[i] + 1e-3 * b[i];
-                });
+              fdem::parallel::for_range(n,
+                                        [&](const std::size_t i0,
+                                            const std::size_t i1) {
+                                          for (std::size_t i = i0; i < i1; ++i)
+                                            a[i] = 0.999 * a[i] + 1e-3 * b[i];
+                                        });
             const double t = std::chrono::duration<double>(
                                std::chrono::steady_clock::now() - t0)
                                .count() /

@@ -177,8 +177,8 @@ namespace fdem
                       "' and element " +
                       std::to_string(
                         bodies[q.body]->cell_element_tag[q.index]) +
-                      " of '" +
-                      bodies[q.body]->parameters.name + "' near " + where +
+                      " of '" + bodies[q.body]->parameters.name + "' near " +
+                      where +
                       "; bodies may touch along lines but not overlap "
                       "(check the mesh or the placement of the bodies)");
                   }
@@ -573,7 +573,6 @@ namespace fdem
                     contact_groups(fragments.cell_fragments(b->index)) :
                     std::vector<unsigned int>(),
                   b->discontinuous);
-    cracks_handed = 0;
 
     // Mean and largest free edge of the bodies' surfaces.
     double       sum = 0, longest = 0;
@@ -774,10 +773,10 @@ namespace fdem
       }
     for (const auto &b : bodies)
       if (b->discontinuous && !faces[b->index].empty())
-        contact.search().open_faces(
-          b->index,
-          faces[b->index],
-          contact_groups(fragments.cell_fragments(b->index)));
+        contact.search().open_faces(b->index,
+                                    faces[b->index],
+                                    contact_groups(
+                                      fragments.cell_fragments(b->index)));
   }
 
   void
@@ -1062,17 +1061,15 @@ namespace fdem
           }
         // Named by its Gmsh element tag (the body orders its cells along
         // a space-filling curve).
-        throw RunError("element " +
-                       std::to_string(
-                         m.bodies[block.body]->cell_element_tag[cell]) +
-                       " of " +
-                       body_name(block.body) +
-                       " inverted (det F = " + std::to_string(J) + ") at " +
-                       where(cx, cy) + " " + when +
-                       ". Likely cause: a prescribed motion or a load that "
-                       "crushes the element, or a time step too large for "
-                       "the stiffness (lower 'Time/Time step' or "
-                       "'Time/Safety factor').");
+        throw RunError(
+          "element " +
+          std::to_string(m.bodies[block.body]->cell_element_tag[cell]) +
+          " of " + body_name(block.body) + " inverted (det F = " +
+          std::to_string(J) + ") at " + where(cx, cy) + " " + when +
+          ". Likely cause: a prescribed motion or a load that "
+          "crushes the element, or a time step too large for "
+          "the stiffness (lower 'Time/Time step' or "
+          "'Time/Safety factor').");
       }
 
     for (unsigned int i = 0; i < s.n_nodes(); ++i)

@@ -411,12 +411,12 @@ namespace fdem
                                        const std::size_t k0,
                                        const std::size_t k1)
   {
-    const double *x     = s.x.data();
-    const double *y     = s.y.data();
-    double       *bx    = buffer_x.data();
-    double       *by    = buffer_y.data();
-    double       *fx    = s.fx.data();
-    double       *fy    = s.fy.data();
+    const double *x  = s.x.data();
+    const double *y  = s.y.data();
+    double       *bx = buffer_x.data();
+    double       *by = buffer_y.data();
+    double       *fx = s.fx.data();
+    double       *fy = s.fy.data();
     // Slot 4 i + j of interface i acts on node nd[j] (j = 0, 1: cell a;
     // 2, 3: cell b), the force of end e on a_e and its opposite on b_e.
     const auto put = [&](const unsigned int  i,
@@ -439,7 +439,7 @@ namespace fdem
           by[4 * i + 2 + e] = -gy;
         }
     };
-    auto         &newly = newly_damaged_per_chunk[k0 / parallel::chunk_size];
+    auto &newly = newly_damaged_per_chunk[k0 / parallel::chunk_size];
     for (std::size_t k = k0; k < k1; ++k)
       {
         const unsigned int  i  = active[k];
@@ -462,8 +462,8 @@ namespace fdem
               {
                 for (unsigned int e = 0; e < 2; ++e)
                   {
-                    const double fo   = bd.k_n * kin.o[e];
-                    const double fs   = bd.k_t * kin.s[e];
+                    const double fo = bd.k_n * kin.o[e];
+                    const double fs = bd.k_t * kin.s[e];
                     put(i,
                         nd,
                         e,

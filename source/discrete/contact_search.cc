@@ -86,6 +86,27 @@ namespace fdem
     return S;
   }
 
+  int
+  ContactSearch::Surface::face(const unsigned int a, const unsigned int b) const
+  {
+    for (unsigned int f = 0; f < n_faces; ++f)
+      if ((face_vertex[f][0] == a && face_vertex[f][1] == b) ||
+          (face_vertex[f][0] == b && face_vertex[f][1] == a))
+        return f;
+    return -1;
+  }
+
+  std::uint64_t
+  ContactSearch::Surface::group(
+    const unsigned int               c,
+    const std::vector<unsigned int> &cell_group) const
+  {
+    const unsigned int owner = body->index;
+    return on_crack[c] ?
+             cell_group_of(owner, c) :
+             group_of(owner, cell_group.empty() ? 0 : cell_group[c]);
+  }
+
   ContactSearch::Triangle
   ContactSearch::make_triangle(const Surface     &S,
                                const unsigned int c,
@@ -104,13 +125,10 @@ namespace fdem
       {
         t.point[e] = body.first_node + nodes[lv[e]];
         // Edge (lv[e], lv[e + 1]) is free if it is a free face of the cell
-        // (the diagonal of a quadrilateral never is).
-        const unsigned int a = lv[e], b = lv[(e + 1) % 3];
-        for (unsigned int f = 0; f < S.n_faces; ++f)
-          if ((S.free_faces[c] & (1u << f)) &&
-              ((S.face_vertex[f][0] == a && S.face_vertex[f][1] == b) ||
-               (S.face_vertex[f][0] == b && S.face_vertex[f][1] == a)))
-            t.free_edges |= (1u << e);
+        // (the diagonal of a quadrilateral is no face).
+        const int f = S.face(lv[e], lv[(e + 1) % 3]);
+        if (f >= 0 && (S.free_faces[c] & (1u << f)))
+          t.free_edges |= (1u << e);
       }
     return t;
   }
@@ -132,10 +150,7 @@ namespace fdem
         for (unsigned int h = 0; h < (body.simplex ? 1 : 2); ++h)
           {
             Triangle t = make_triangle(S, c, h);
-            t.group    = S.on_crack[c] ?
-                           cell_group_of(body.index, c) :
-                           group_of(body.index,
-                                    cell_group.empty() ? 0 : cell_group[c]);
+            t.group    = S.group(c, cell_group);
             tris.push_back(t);
           }
       }
@@ -160,9 +175,9 @@ namespace fdem
 
   void
   ContactSearch::open_faces(
-    const unsigned int                                         owner,
+    const unsigned int                                        owner,
     const std::vector<std::pair<unsigned int, unsigned int>> &faces,
-    const std::vector<unsigned int>                           &cell_group)
+    const std::vector<unsigned int>                          &cell_group)
   {
     Surface *S = nullptr;
     for (auto &x : surfaces)
@@ -182,7 +197,8 @@ namespace fdem
         const auto &nodes = body.cell_nodes[c];
         for (unsigned int v = 0; v < 2; ++v)
           {
-            const unsigned int x = body.node_vertex[nodes[S->face_vertex[f][v]]];
+            const unsigned int x =
+              body.node_vertex[nodes[S->face_vertex[f][v]]];
             if (S->vertex_on_surface[x])
               continue;
             S->vertex_on_surface[x] = 1;
@@ -209,10 +225,7 @@ namespace fdem
     for (unsigned int c = 0; c < S->tri.size(); ++c)
       for (const int i : S->tri[c])
         if (i >= 0)
-          triangles_[i].group =
-            S->on_crack[c] ?
-              cell_group_of(owner, c) :
-              group_of(owner, cell_group.empty() ? 0 : cell_group[c]);
+          triangles_[i].group = S->group(c, cell_group);
     dirty = true;
     ++version_;
   }
@@ -234,27 +247,23 @@ namespace fdem
             if (t.rigid || t.owner != owner)
               continue;
             const unsigned int c = t.cell / 2, h = t.cell % 2;
-            S.tri[c][h]          = i;
-            S.on_crack[c]        = t.group == cell_group_of(owner, c);
+            S.tri[c][h]   = i;
+            S.on_crack[c] = t.group == cell_group_of(owner, c);
+            // The triangle's points as local vertices of the cell.
+            const auto  &nodes = body.cell_nodes[c];
+            unsigned int lv[3];
+            for (unsigned int e = 0; e < 3; ++e)
+              lv[e] = std::find(nodes.begin(),
+                                nodes.end(),
+                                t.point[e] - body.first_node) -
+                      nodes.begin();
             for (unsigned int e = 0; e < 3; ++e)
               if (t.free_edges & (1u << e))
                 {
-                  const unsigned int a =
-                    body.node_vertex[t.point[e] - body.first_node];
-                  const unsigned int b =
-                    body.node_vertex[t.point[(e + 1) % 3] - body.first_node];
-                  S.vertex_on_surface[a] = S.vertex_on_surface[b] = 1;
-                  // The face of the cell with these two vertices.
-                  const auto &nodes = body.cell_nodes[c];
-                  for (unsigned int f = 0; f < S.n_faces; ++f)
-                    {
-                      const unsigned int fa =
-                        body.node_vertex[nodes[S.face_vertex[f][0]]];
-                      const unsigned int fb =
-                        body.node_vertex[nodes[S.face_vertex[f][1]]];
-                      if ((fa == a && fb == b) || (fa == b && fb == a))
-                        S.free_faces[c] |= 1u << f;
-                    }
+                  const int f = S.face(lv[e], lv[(e + 1) % 3]);
+                  S.free_faces[c] |= 1u << f;
+                  for (const unsigned int v : {lv[e], lv[(e + 1) % 3]})
+                    S.vertex_on_surface[body.node_vertex[nodes[v]]] = 1;
                 }
           }
       }
@@ -508,7 +517,6 @@ namespace fdem
     g.read("dirty", dirty);
     g.read("rebuilds", rebuilds);
     g.read("version", version_);
-    ++layout_;
     resync_surfaces();
   }
 } // namespace fdem

@@ -154,7 +154,7 @@ namespace fdem
               const double *a  = X[o + e];
               const double *b  = X[o + (e + 1) % 3];
               const double  nx = b[1] - a[1], ny = a[0] - b[0]; // outward
-              const double  d  = nx * a[0] + ny * a[1];
+              const double  d   = nx * a[0] + ny * a[1];
               bool          out = true;
               for (unsigned int k = 0; k < 3; ++k)
                 out &= nx * X[other + k][0] + ny * X[other + k][1] >= d;
@@ -426,24 +426,13 @@ namespace fdem
   void
   PotentialContactForce::rebuild_keys()
   {
-    keys_for                                        = search_.n_rebuilds();
-    const auto                               &tris  = search_.triangles();
-    const auto                               &cands = search_.candidates();
-    // The histories carry over by key (owner, cell, group of the other).
-    // With the same triangle indices as at the last build both key lists
-    // are sorted by (contactor triangle, group): a merge. Otherwise (a
-    // restart) by a search in the old keys, sorted.
-    const bool merge = keys_layout == search_.layout();
-    std::vector<std::pair<Key, unsigned int>> old;
-    if (!merge)
-      {
-        old.reserve(keys.size());
-        for (unsigned int k = 0; k < keys.size(); ++k)
-          old.emplace_back(keys[k], k);
-        std::sort(old.begin(), old.end(), [](const auto &a, const auto &b) {
-          return a.first < b.first;
-        });
-      }
+    keys_for          = search_.n_rebuilds();
+    const auto &tris  = search_.triangles();
+    const auto &cands = search_.candidates();
+    // The histories carry over by key: contactor triangle and group of the
+    // other. Triangles keep their index for good (crack faces are
+    // appended, a restart restores the order), and both the old and the
+    // new keys come sorted by (triangle, group): a merge.
     std::vector<Key>          old_keys    = std::move(keys);
     std::vector<unsigned int> old_tri     = std::move(key_tri);
     std::vector<History>      old_history = std::move(history);
@@ -463,32 +452,16 @@ namespace fdem
         keys.push_back(key);
         key_tri.push_back(i);
         key_begin.push_back(q);
-        History h;
-        if (merge)
-          {
-            while (o < old_keys.size() &&
-                   (old_tri[o] < i ||
-                    (old_tri[o] == i && old_keys[o].group < key.group)))
-              ++o;
-            if (o < old_keys.size() && old_tri[o] == i &&
-                old_keys[o].group == key.group)
-              h = old_history[o];
-          }
-        else
-          {
-            const auto it = std::lower_bound(old.begin(),
-                                             old.end(),
-                                             key,
-                                             [](const auto &a, const Key &k) {
-                                               return a.first < k;
-                                             });
-            if (it != old.end() && !(key < it->first))
-              h = old_history[it->second];
-          }
-        history.push_back(h);
+        while (o < old_keys.size() &&
+               (old_tri[o] < i ||
+                (old_tri[o] == i && old_keys[o].group < key.group)))
+          ++o;
+        history.push_back(o < old_keys.size() && old_tri[o] == i &&
+                              old_keys[o].group == key.group ?
+                            old_history[o] :
+                            History());
       }
     key_begin.push_back(cands.size());
-    keys_layout = search_.layout();
     pending.assign(keys.size(), Pending());
   }
 
@@ -1250,7 +1223,15 @@ namespace fdem
     // histories).
     prepared_for = static_cast<unsigned long>(-1);
     keys_for     = static_cast<unsigned long>(-1);
-    keys_layout  = static_cast<unsigned long>(-1);
+    // The contactor triangle of each key, from the restored candidates.
+    const auto &cands = search_.candidates();
+    key_tri.resize(keys.size());
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      {
+        if (key_begin[k] >= cands.size())
+          throw InputError(g.file() + ": bad contact keys in the checkpoint");
+        key_tri[k] = cands[key_begin[k]].first;
+      }
     pending.assign(keys.size(), Pending());
   }
 } // namespace fdem

@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <sstream>
 
@@ -69,14 +69,15 @@ namespace fdem
         return order;
 
       const double span = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
-      constexpr std::uint32_t side = 1u << 16;
+      constexpr std::uint32_t                            side = 1u << 16;
       std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
       for (std::size_t k = 0; k < n; ++k)
         {
           std::uint32_t q[2];
           for (unsigned int d = 0; d < 2; ++d)
-            q[d] = static_cast<std::uint32_t>(std::min(
-              side - 1., (centre[k][d] - lo[d]) / span * double(side)));
+            q[d] = static_cast<std::uint32_t>(
+              std::min(side - 1.,
+                       (centre[k][d] - lo[d]) / span * double(side)));
           // Distance along the Hilbert curve (the classic xy -> d walk
           // from the largest quadrant down, rotating as it goes).
           std::uint32_t x = q[0], y = q[1];

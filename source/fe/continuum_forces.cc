@@ -132,9 +132,9 @@ namespace fdem
             {
               // Straight to the nodes this run touches first, else to the
               // slot for the pass after the runs.
-              const double gx[3] = {f1x + f2x, -f1x, -f2x};
-              const double gy[3] = {f1y + f2y, -f1y, -f2y};
-              const unsigned int n[3] = {n0, n1, n2};
+              const double       gx[3] = {f1x + f2x, -f1x, -f2x};
+              const double       gy[3] = {f1y + f2y, -f1y, -f2y};
+              const unsigned int n[3]  = {n0, n1, n2};
               for (unsigned int k = 0; k < 3; ++k)
                 if (defer[3 * e + k])
                   {
@@ -393,7 +393,7 @@ namespace fdem
     {
       const std::size_t  n  = blk.n_cells();
       const unsigned int nn = blk.nodes_per_cell, nq = blk.n_q;
-      blk.split_for         = P;
+      blk.split_for = P;
       blk.run_begin.resize(P + 1);
       for (unsigned int r = 0; r <= P; ++r)
         blk.run_begin[r] = n * r / P;
@@ -425,12 +425,8 @@ namespace fdem
     double rate = 0;
     for (auto &blk : blocks_)
       {
-        const bool tri = blk.n_q == 1 && blk.nodes_per_cell == 3;
-        // On one thread the cells add to their nodes straight: in the
-        // order of the cells, as the gather adds the buffer, so the
-        // results are the same bit for bit (the file is compiled without
-        // FMA contraction, which would fuse one way and not the other).
-        const unsigned int P = parallel::n_threads();
+        const bool         tri = blk.n_q == 1 && blk.nodes_per_cell == 3;
+        const unsigned int P   = parallel::n_threads();
         // An elastic block on several threads: one run of cells per
         // thread, straight to the nodes but for the few deferred slots
         // (a viscous block sums its power chunk by chunk and keeps the
@@ -467,16 +463,20 @@ namespace fdem
                 }
             continue;
           }
+        // On one thread the cells add to their nodes straight: in the
+        // order of the cells, as the gather adds the buffer, so the
+        // results are the same bit for bit (the file is compiled without
+        // FMA contraction, which would fuse one way and not the other).
         const bool buffer = blk.buffered && P > 1;
         double    *bx     = buffer ? blk.buffer_x.data() : nullptr;
         double    *by     = buffer ? blk.buffer_y.data() : nullptr;
-        const auto cells = [&](const std::size_t e0, const std::size_t e1) {
+        const auto cells  = [&](const std::size_t e0, const std::size_t e1) {
           if (blk.eta > 0)
             return tri ? triangle_forces<true>(blk, s, e0, e1, bx, by) :
-                         general_forces<true>(blk, s, e0, e1, bx, by);
+                          general_forces<true>(blk, s, e0, e1, bx, by);
           else
             return tri ? triangle_forces<false>(blk, s, e0, e1, bx, by) :
-                         general_forces<false>(blk, s, e0, e1, bx, by);
+                          general_forces<false>(blk, s, e0, e1, bx, by);
         };
         // The viscous power is summed chunk by chunk in a fixed order.
         if (blk.eta > 0)

@@ -93,31 +93,33 @@ main(int argc, char **argv)
   // elastic ones of at least two chunks per thread in one run of cells per
   // thread, straight to the nodes but for the deferred slots.
   for (const bool viscous : {true, false})
-  for (const bool quads : {false, true})
-    {
-      fdem_test::write_text("block.geo",
-                            viscous ?
-                              fdem_test::rectangle_geo(6, 4, 60, 40, quads) :
-                              fdem_test::rectangle_geo(6, 4, 120, 80, quads));
-      const std::string prm_text =
-        "subsection Scene\n set Mesh file = block.geo\nend\n"
-        "subsection Bodies\n set Names = rock\nend\n"
-        "subsection Body rock\n set Kind = elastic\n"
-        " set Viscosity = " + std::string(viscous ? "1e5" : "0") + "\nend\n"
-        "subsection Boundaries\n set Names = bottom\nend\n"
-        "subsection Boundary bottom\n set Type = fixed\nend\n"
-        "subsection Initial state\n set Static solve = false\nend\n";
-      const auto prm  = fdem::Parameters::from_string(prm_text, ".");
-      const auto kick = [](fdem::NodalState &s) {
-        for (std::size_t i = 0; i < s.n_nodes(); ++i)
-          s.vx[i] = 0.01 * s.Y[i] / 4;
-      };
-      const Result      one  = run(prm, 1, 500, kick);
-      const Result      two  = run(prm, 2, 500, kick);
-      const std::string name =
-        std::string(viscous ? "viscous " : "elastic ") +
-        (quads ? "quads" : "triangles");
-      log.check_true(name + ": 1 and 2 threads bit-identical",
-                     bit_identical(one, two));
-    }
+    for (const bool quads : {false, true})
+      {
+        fdem_test::write_text("block.geo",
+                              viscous ?
+                                fdem_test::rectangle_geo(6, 4, 60, 40, quads) :
+                                fdem_test::rectangle_geo(6, 4, 120, 80, quads));
+        const std::string prm_text =
+          "subsection Scene\n set Mesh file = block.geo\nend\n"
+          "subsection Bodies\n set Names = rock\nend\n"
+          "subsection Body rock\n set Kind = elastic\n"
+          " set Viscosity = " +
+          std::string(viscous ? "1e5" : "0") +
+          "\nend\n"
+          "subsection Boundaries\n set Names = bottom\nend\n"
+          "subsection Boundary bottom\n set Type = fixed\nend\n"
+          "subsection Initial state\n set Static solve = false\nend\n";
+        const auto prm  = fdem::Parameters::from_string(prm_text, ".");
+        const auto kick = [](fdem::NodalState &s) {
+          for (std::size_t i = 0; i < s.n_nodes(); ++i)
+            s.vx[i] = 0.01 * s.Y[i] / 4;
+        };
+        const Result      one = run(prm, 1, 500, kick);
+        const Result      two = run(prm, 2, 500, kick);
+        const std::string name =
+          std::string(viscous ? "viscous " : "elastic ") +
+          (quads ? "quads" : "triangles");
+        log.check_true(name + ": 1 and 2 threads bit-identical",
+                       bit_identical(one, two));
+      }
 }

@@ -88,7 +88,7 @@ namespace fdem
     // proportional to the cells touched plus one flat pass over the body's
     // triangles; the candidate list is rebuilt at the next update.
     void
-    open_faces(unsigned int                                         owner,
+    open_faces(unsigned int                                              owner,
                const std::vector<std::pair<unsigned int, unsigned int>> &faces,
                const std::vector<unsigned int> &cell_group);
 
@@ -164,13 +164,6 @@ namespace fdem
     {
       return version_;
     }
-    // Changes whenever triangles are removed or reordered (a restart);
-    // between two changes the index of a triangle names the same cell.
-    unsigned long
-    layout() const
-    {
-      return layout_;
-    }
 
     // Checkpoints: the triangles (their order depends on when cracks
     // opened), the candidate list and the positions it was built at, so
@@ -190,13 +183,21 @@ namespace fdem
     // whether it is on the surface, and its cells.
     struct Surface
     {
-      const Body                       *body;
-      std::vector<std::array<int, 2>>   tri;
-      std::vector<unsigned char>        flipped, free_faces, on_crack;
-      std::vector<unsigned char>        vertex_on_surface;
-      std::vector<unsigned int>         vertex_cells_start, vertex_cells;
-      unsigned int                      face_vertex[4][2]; // local vertices
-      unsigned int                      n_faces;
+      const Body                     *body;
+      std::vector<std::array<int, 2>> tri;
+      std::vector<unsigned char>      flipped, free_faces, on_crack;
+      std::vector<unsigned char>      vertex_on_surface;
+      std::vector<unsigned int>       vertex_cells_start, vertex_cells;
+      unsigned int                    face_vertex[4][2]; // local vertices
+      unsigned int                    n_faces;
+      // The face of a cell between local vertices a and b (-1: none, the
+      // diagonal of a quadrilateral).
+      int
+      face(unsigned int a, unsigned int b) const;
+      // The contact group of cell c: its own on a crack, else that of
+      // cell_group[c] (empty: group 0).
+      std::uint64_t
+      group(unsigned int c, const std::vector<unsigned int> &cell_group) const;
       // Local vertices of half h of a cell: the triangle itself, or the
       // two halves of a quadrilateral (deal.II numbers its vertices
       // lexicographically).
@@ -222,8 +223,7 @@ namespace fdem
     void
     resync_surfaces();
 
-    std::vector<Surface>                               surfaces;
-    unsigned long                                      layout_ = 0;
+    std::vector<Surface> surfaces;
 
     unsigned int                                       n_nodes = 0;
     std::vector<double>                                rigid_x, rigid_y;

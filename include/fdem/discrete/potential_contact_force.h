@@ -225,13 +225,6 @@ namespace fdem
     {
       unsigned int  owner, cell;
       std::uint64_t group;
-      bool
-      operator<(const Key &o) const
-      {
-        return owner < o.owner ||
-               (owner == o.owner &&
-                (cell < o.cell || (cell == o.cell && group < o.group)));
-      }
     };
     struct History
     {
@@ -280,11 +273,9 @@ namespace fdem
     // Contacts: runs of candidates with the same first triangle and group.
     std::vector<Key>          keys;
     std::vector<unsigned int> key_begin; // into candidates, n_keys + 1
-    // The contactor triangle of each key, valid while the search's layout
-    // is keys_layout: keys then come sorted by (triangle, group), and the
-    // histories carry over by a merge of the old and new keys.
+    // The contactor triangle of each key (keys come sorted by triangle,
+    // then group).
     std::vector<unsigned int> key_tri;
-    unsigned long             keys_layout = static_cast<unsigned long>(-1);
     std::vector<History>      history;
     std::vector<Pending>      pending;
 

@@ -90,9 +90,9 @@ namespace fdem
       // to touch the node, else it writes the slot (deferred) and the
       // deferred slots are added after the runs, run by run in slot order:
       // each node sums its terms in the serial order.
-      unsigned int                           split_for = 0; // P, 0: none
-      std::vector<unsigned int>              run_begin;     // P + 1 cells
-      std::vector<unsigned char>             deferred;      // per slot
+      unsigned int                           split_for = 0;  // P, 0: none
+      std::vector<unsigned int>              run_begin;      // P + 1 cells
+      std::vector<unsigned char>             deferred;       // per slot
       std::vector<std::vector<unsigned int>> deferred_slots; // per run
       unsigned int
       n_cells() const
