@@ -8,7 +8,9 @@
 #include <fdem/core/central_difference.h>
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
+#include <fdem/discrete/fragment_vibration_damping.h>
 #include <fdem/discrete/fragments.h>
+#include <fdem/discrete/free_fragments.h>
 #include <fdem/discrete/potential_contact_force.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
@@ -220,6 +222,8 @@ namespace fdem
     Fragments                          fragments;
     Gravity                            gravity;
     PotentialContactForce              contact;
+    FreeFragments                      free_fragments;
+    FragmentVibrationDamping           vibration;
     KinematicConstraints               constraints;
     AbsorbingBoundary                  absorbing;
     CentralDifference                  integrator;
@@ -272,7 +276,12 @@ namespace fdem
     void
     step(double dt, bool keep_level);
     void
-                 update_crack_surfaces();
+    update_crack_surfaces();
+    // The fragments (a stable label per node, and which nodes carry a
+    // boundary condition) for the contact's dissipation in the fragments'
+    // rigid motion.
+    void
+                 hand_fragments_to_contact();
     unsigned int crack_topology = 0;
     // Broken interfaces whose faces the contact search has.
     std::size_t cracks_handed = 0;
@@ -366,6 +375,7 @@ namespace fdem
       {
         build_contact();
         integrator.contributors.push_back(&contact);
+        integrator.contributors.push_back(&vibration);
       }
     build_constraints();
     build_seismic_source();
@@ -373,6 +383,7 @@ namespace fdem
       integrator.contributors.push_back(&absorbing);
     integrator.constraints = &constraints;
     integrator.set_up_damping();
+    hand_fragments_to_contact();
     for (const auto &p : prm.probes.points)
       probe_nodes.push_back(nearest_node(p[0], p[1], -1));
   }
@@ -665,11 +676,12 @@ namespace fdem
         {
           const auto                &lp = cp.law(names[a], names[b]);
           PotentialContactForce::Law law;
-          law.penalty          = lp.penalty_factor * std::max(E[a], E[b]);
-          law.tan_friction     = std::tan(lp.friction_angle * M_PI / 180);
-          law.exponent         = lp.unloading_exponent;
-          law.tangential_ratio = lp.tangential_ratio;
-          law.damping_ratio    = lp.damping_ratio;
+          law.penalty            = lp.penalty_factor * std::max(E[a], E[b]);
+          law.tan_friction       = std::tan(lp.friction_angle * M_PI / 180);
+          law.exponent           = lp.unloading_exponent;
+          law.tangential_ratio   = lp.tangential_ratio;
+          law.restitution        = lp.restitution;
+          law.tangential_damping = lp.tangential_damping_ratio;
           contact.set_law(a, b, law);
         }
     for (const auto &p : cp.pairs)
@@ -777,6 +789,49 @@ namespace fdem
                                     faces[b->index],
                                     contact_groups(
                                       fragments.cell_fragments(b->index)));
+    hand_fragments_to_contact();
+  }
+
+  void
+  Simulation::Impl::hand_fragments_to_contact()
+  {
+    if (!prm.contact.enabled)
+      return;
+    fragments.update(interfaces);
+    // A fragment's label is its first cell over the scene: it stays with
+    // the part that keeps that cell when pieces break off.
+    std::vector<std::uint32_t> label(fragments.n_fragments(),
+                                     std::numeric_limits<std::uint32_t>::max());
+    std::uint32_t              offset = 0;
+    for (const auto &b : bodies)
+      {
+        const auto &cf = fragments.cell_fragments(b->index);
+        for (std::uint32_t c = 0; c < cf.size(); ++c)
+          label[cf[c]] = std::min(label[cf[c]], offset + c);
+        offset += cf.size();
+      }
+    std::vector<std::uint32_t> node_label(s.n_nodes());
+    for (std::size_t i = 0; i < s.n_nodes(); ++i)
+      node_label[i] = label[fragments.node_fragment(i)];
+    std::vector<bool> supported(s.n_nodes(), false);
+    for (const auto &e : constraints.entries())
+      supported[e.node] = true;
+    std::vector<NodalDamping> dashpots;
+    absorbing.nodal_damping(dashpots);
+    for (const auto &d : dashpots)
+      supported[d.node] = true;
+    std::vector<double> cs(s.n_nodes(), 0.), xi(s.n_nodes(), 0.);
+    for (const auto &b : bodies)
+      for (unsigned int i = b->first_node; i < b->first_node + b->n_nodes; ++i)
+        {
+          const auto &mat = b->parameters.material;
+          cs[i]           = std::sqrt(mat.lame_mu() / mat.density);
+          xi[i]           = b->parameters.vibration_damping_ratio;
+        }
+    free_fragments.set(node_label, supported, s.X, s.Y, cs);
+    contact.set_fragments(free_fragments);
+    vibration.set_fragments(free_fragments, xi);
+    vibration.set_exempt(&contact.impacting_fragments());
   }
 
   void
@@ -1816,6 +1871,7 @@ namespace fdem
     // state; fragments follow from the broken interfaces when asked.
     m.crack_topology = m.interfaces.topology_version();
     m.cracks_handed  = m.interfaces.n_broken();
+    m.hand_fragments_to_contact();
     m.integrator.forget_level();
     m.initialized = true;
   }

@@ -559,7 +559,9 @@ namespace fdem
             }
           const double *cb = &box[4 * ci];
           pf.clear();
-          double       N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
+          double N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
+          // Force-weighted point and the two sides' velocities there.
+          double       Pw[2] = {0, 0}, vcw[2] = {0, 0}, vtw[2] = {0, 0};
           unsigned int other = 0;
           for (unsigned int q = key_begin[k]; q < key_begin[k + 1]; ++q)
             {
@@ -595,11 +597,16 @@ namespace fdem
               barycentric(Tt, r.P, r.bt);
               for (unsigned int d = 0; d < 2; ++d)
                 {
-                  double v = 0;
+                  double vc = 0, vt = 0;
                   for (unsigned int i = 0; i < 3; ++i)
-                    v += r.bc[i] * vel(tc.point[i], d) -
-                         r.bt[i] * vel(tt.point[i], d);
-                  vr[d] += r.w * v;
+                    {
+                      vc += r.bc[i] * vel(tc.point[i], d);
+                      vt += r.bt[i] * vel(tt.point[i], d);
+                    }
+                  vr[d] += r.w * (vc - vt);
+                  vcw[d] += r.w * vc;
+                  vtw[d] += r.w * vt;
+                  Pw[d] += r.w * r.P[d];
                 }
               N[0] += r.F[0];
               N[1] += r.F[1];
@@ -643,24 +650,6 @@ namespace fdem
           const double normal = scale * Nn;
           pd.normal           = normal;
 
-          // Viscous normal damping (Cundall & Strack 1979), a fraction of the
-          // critical damping of the contact stiffness 6 p L / h on the mass of
-          // the contact triangle; it may at most cancel the normal force.
-          double damping = 0;
-          if (law.damping_ratio > 0)
-            {
-              double m = 0;
-              for (const unsigned int p : tc.point)
-                if (p < nn)
-                  m += s.mass[p];
-              const double kn =
-                6 * law.penalty * tri_length[ci] / tri_height[ci];
-              const double vn = (vr[0] * nx + vr[1] * ny) / wsum;
-              damping =
-                std::max(-normal,
-                         -2 * law.damping_ratio * std::sqrt(kn * m) * vn);
-            }
-
           // Tangential stick spring, capped by Coulomb or by the joint law.
           double kt, Tmax;
           if (jp >= 0)
@@ -691,14 +680,23 @@ namespace fdem
               T       = std::copysign(Tmax, Tt);
               pd.slip = std::abs(Tt - T) / kt;
             }
-          pd.h.T     = T;
-          pd.h.k     = kt;
-          pd.damping = damping;
-          pd.t[0]    = tx;
-          pd.t[1]    = ty;
-          pd.n[0]    = nx;
-          pd.n[1]    = ny;
-          pd.begin   = out.levers.size();
+          pd.h.T    = T;
+          pd.h.k    = kt;
+          pd.Tmax   = Tmax;
+          pd.node_t = tris[pf.front().target].point[0];
+          pd.other  = other;
+          for (unsigned int d = 0; d < 2; ++d)
+            {
+              pd.P[d]  = Pw[d] / wsum;
+              pd.vc[d] = vcw[d] / wsum;
+              pd.vt[d] = vtw[d] / wsum;
+            }
+          pd.vt_old = (vr[0] * tx + vr[1] * ty) / wsum;
+          pd.t[0]   = tx;
+          pd.t[1]   = ty;
+          pd.n[0]   = nx;
+          pd.n[1]   = ny;
+          pd.begin  = out.levers.size();
 
           for (const auto &r : pf)
             {
@@ -713,21 +711,25 @@ namespace fdem
                 [&](const unsigned int p, const double gx, const double gy) {
                   add(out, p, gx, gy);
                   if (wall >= 0 && p < nn)
-                    out.wall_adds.push_back({p, unsigned(wall), gx, gy});
+                    out.wall_adds.push_back(
+                      {p, unsigned(wall), gx, gy, gx * s.vx[p] + gy * s.vy[p]});
                 };
               for (unsigned int i = 0; i < 6; ++i)
                 {
                   const unsigned int p = i < 3 ? tc.point[i] : tt.point[i - 3];
                   add_w(p, scale * r.f[i][0], scale * r.f[i][1]);
                   if (scale < 1 && p < nn)
-                    out.removed.push_back(
-                      {p,
-                       {{(1 - scale) * r.f[i][0], (1 - scale) * r.f[i][1]}}});
+                    {
+                      const double gx = (1 - scale) * r.f[i][0],
+                                   gy = (1 - scale) * r.f[i][1];
+                      out.removed.push_back(
+                        {p, gx, gy, gx * s.vx[p] + gy * s.vy[p]});
+                    }
                 }
-              // Tangential and damping forces at the pair's point, on c
-              // through its barycentric coordinates, on t against them.
-              const double gx = om * (T * tx + damping * nx);
-              const double gy = om * (T * ty + damping * ny);
+              // Tangential forces at the pair's point, on c through its
+              // barycentric coordinates, on t against them.
+              const double gx = om * T * tx;
+              const double gy = om * T * ty;
               for (unsigned int i = 0; i < 3; ++i)
                 {
                   add_w(tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
@@ -771,6 +773,43 @@ namespace fdem
     for (std::size_t k = 0; k < keys.size(); ++k)
       if (pending[k].active)
         sum_normal += pending[k].normal;
+
+    // Restitution and tangential damping in the fragments' rigid motion,
+    // on the active contacts in key order (serial: the same for any thread
+    // count).
+    if (rigid_damping.enabled())
+      {
+        damped_contacts.clear();
+        for (std::size_t k = 0; k < keys.size(); ++k)
+          {
+            const Pending &pd = pending[k];
+            if (!pd.active || !(pd.normal > 0))
+              continue;
+            const auto &tc  = tris[key_tri[k]];
+            const Law  &law = laws[tc.owner * n_owners + pd.other];
+            RigidBodyContactDamping::Contact c;
+            c.node_c  = tc.point[0];
+            c.node_t  = pd.node_t;
+            c.owner_c = tc.owner;
+            c.owner_t = pd.other;
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                c.P[d]  = pd.P[d];
+                c.n[d]  = pd.n[d];
+                c.t[d]  = pd.t[d];
+                c.vc[d] = pd.vc[d];
+                c.vt[d] = pd.vt[d];
+              }
+            c.N                = pd.normal;
+            c.T                = pd.h.T;
+            c.Tmax             = pd.Tmax;
+            c.kt               = pd.h.k;
+            c.restitution      = law.restitution;
+            c.tangential_ratio = law.tangential_damping;
+            damped_contacts.push_back(c);
+          }
+        rigid_damping.add_forces(s, dt, damped_contacts);
+      }
     seconds_total +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
         .count();
@@ -779,34 +818,33 @@ namespace fdem
   void
   PotentialContactForce::end_step(const NodalState &s)
   {
+    if (rigid_damping.enabled())
+      rigid_damping.end_step(s);
     for (auto &jp : joint_points_)
       jp.in_contact = false;
-    // The work of the tangential and damping forces over the step, with the
+    // The work of the tangential forces over the step, with the
     // new half-step velocities, less the change of the springs' energy, is
-    // what friction (or the joint) and damping dissipated.
+    // what friction (or the joint) dissipated.
     for (unsigned int k = 0; k < keys.size(); ++k)
       {
         const Pending &pd = pending[k];
         const double   E0 = history[k].k > 0 ?
                               0.5 * history[k].T * history[k].T / history[k].k :
                               0.;
-        double         E1 = 0, work_t = 0, work_n = 0;
+        double         E1 = 0, work_t = 0;
         if (pd.active)
           {
             E1        = 0.5 * pd.h.T * pd.h.T / pd.h.k;
-            double vt = 0, vn = 0;
+            double vt = 0;
             for (unsigned int q = pd.begin; q < pd.end; ++q)
               {
                 const auto &[p, c] = levers[q];
                 vt += c * (pd.t[0] * s.vx[p] + pd.t[1] * s.vy[p]);
-                vn += c * (pd.n[0] * s.vx[p] + pd.n[1] * s.vy[p]);
               }
-            work_t = pd.h.T * vt * last_dt;
-            work_n = pd.damping * vn * last_dt;
+            work_t = pd.h.T * 0.5 * (vt + pd.vt_old) * last_dt;
           }
         const double d = -work_t - (E1 - E0);
         (pd.joint_point >= 0 ? dissipated_joint : dissipated_friction) += d;
-        dissipated_damping -= work_n;
         history[k] = pd.h;
         if (pd.joint_point >= 0 && pd.active)
           {
@@ -818,8 +856,10 @@ namespace fdem
             jp.touched    = true;
           }
       }
-    for (const auto &[p, g] : removed)
-      dissipated_impact += (g[0] * s.vx[p] + g[1] * s.vy[p]) * last_dt;
+    for (const auto &r : removed)
+      dissipated_impact +=
+        0.5 * (r.gx * s.vx[r.node] + r.gy * s.vy[r.node] + r.power_old) *
+        last_dt;
     // The wall takes the opposite of its contacts' forces on the bodies,
     // and the work they do on the bodies with the new half-step velocities.
     for (auto &w : wall_loads_)
@@ -829,7 +869,9 @@ namespace fdem
         auto &w = wall_loads_[a.wall];
         w.fx -= a.gx;
         w.fy -= a.gy;
-        w.energy -= (a.gx * s.vx[a.node] + a.gy * s.vy[a.node]) * last_dt;
+        w.energy -= 0.5 *
+                    (a.gx * s.vx[a.node] + a.gy * s.vy[a.node] + a.power_old) *
+                    last_dt;
       }
     for (auto &w : wall_loads_)
       {
@@ -970,8 +1012,14 @@ namespace fdem
     terms.push_back({"friction", dissipated_friction, EnergyTerm::dissipated});
     terms.push_back({"impact", dissipated_impact, EnergyTerm::dissipated});
     terms.push_back({"joint", dissipated_joint, EnergyTerm::dissipated});
+    terms.push_back({"contact damping",
+                     rigid_damping.dissipated_dashpot,
+                     EnergyTerm::dissipated});
+    terms.push_back({"restitution",
+                     rigid_damping.dissipated_restitution,
+                     EnergyTerm::dissipated});
     terms.push_back(
-      {"contact damping", dissipated_damping, EnergyTerm::dissipated});
+      {"support work", rigid_damping.support_work, EnergyTerm::work});
   }
 
   double
@@ -1160,7 +1208,7 @@ namespace fdem
     g.write("dissipated_friction", dissipated_friction);
     g.write("dissipated_impact", dissipated_impact);
     g.write("dissipated_joint", dissipated_joint);
-    g.write("dissipated_damping", dissipated_damping);
+    rigid_damping.save(g.group("rigid_body_damping"));
     const auto &o = largest_overlap_;
     g.write(
       "largest_overlap",
@@ -1213,7 +1261,7 @@ namespace fdem
     g.read("dissipated_friction", dissipated_friction);
     g.read("dissipated_impact", dissipated_impact);
     g.read("dissipated_joint", dissipated_joint);
-    g.read("dissipated_damping", dissipated_damping);
+    rigid_damping.load(g.group("rigid_body_damping"));
     std::vector<double> o;
     g.read("largest_overlap", o);
     if (o.size() == 5)

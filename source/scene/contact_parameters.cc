@@ -50,39 +50,54 @@ namespace fdem
                       Double(0, 89),
                       "Coulomb friction angle phi [deg]: the tangential "
                       "force is capped by tan(phi) times the normal force.");
+    prm.declare_entry(
+      "Restitution coefficient",
+      "0.5",
+      Double(0, 1),
+      "Normal restitution e of an impact of the bodies: the rebound rate "
+      "of two fragments (or a fragment and a supported body or wall), "
+      "measured on their rigid-body motion at the contact, over their "
+      "approach rate, in each approach and rebound; 1 is elastic. It holds "
+      "whatever the penalty and the mesh (the part of the impact energy "
+      "the bodies' elasticity gives back is braked in their rigid motion), "
+      "and it damps the bounce of a body resting on a contact by e per "
+      "cycle. Rock on rock 0.3-0.6 is usual in rock fall practice [-].");
+    prm.declare_entry(
+      "Tangential damping ratio",
+      "1",
+      Double(0, 1),
+      "Fraction of critical damping of the tangential rigid-body motion of "
+      "a fragment on its contact's stick springs (a dashpot within the "
+      "Coulomb or joint cap: it damps stick vibration and adds nothing to "
+      "sliding friction). Without it an elastic block shaken on a base "
+      "slides farther than a rigid one and creeps afterwards [-].");
     prm.declare_entry("Unloading exponent",
                       "1",
                       Double(1, 100),
                       "Exponent B of the unloading branch sigma = A a^B, "
-                      "A = p a_max^(1-B), of the dissipative impact law "
-                      "(Lisjak & Grasselli 2010); B = 1 is elastic. The "
-                      "restitution coefficient of a flat impact is "
-                      "sqrt(2/(B+1)) [-].");
+                      "A = p a_max^(1-B), of the impact law of Lisjak & "
+                      "Grasselli (2010) on the contact spring alone (the "
+                      "paper's law, for comparison); 1 is elastic. Its "
+                      "restitution sqrt(2/(B+1)) holds only where the "
+                      "contact is much softer than the bodies; it adds to "
+                      "the dissipation of 'Restitution coefficient' [-].");
     prm.declare_entry("Tangential penalty ratio",
                       "1",
                       Double(1e-3, 1e3),
                       "Stiffness of the elastic tangential (stick) spring as "
                       "a multiple of the normal stiffness the contact "
                       "triangle gives, 3 p L / h [-].");
-    prm.declare_entry("Normal damping ratio",
-                      "0",
-                      Double(0, 1),
-                      "Viscous damping of the normal relative velocity as a "
-                      "fraction of the critical damping of the contact "
-                      "stiffness on the contact triangle's mass [-] "
-                      "(Cundall & Strack 1979). It damps the flutter that "
-                      "Coulomb friction can excite in stiff penalty "
-                      "contacts; it adds to the impact law's dissipation.");
   }
 
   void
   ContactLawParameters::parse(ParameterHandler &prm, const std::string &)
   {
-    penalty_factor     = prm.get_double("Penalty factor");
-    friction_angle     = prm.get_double("Friction angle");
-    unloading_exponent = prm.get_double("Unloading exponent");
-    tangential_ratio   = prm.get_double("Tangential penalty ratio");
-    damping_ratio      = prm.get_double("Normal damping ratio");
+    penalty_factor           = prm.get_double("Penalty factor");
+    friction_angle           = prm.get_double("Friction angle");
+    unloading_exponent       = prm.get_double("Unloading exponent");
+    tangential_ratio         = prm.get_double("Tangential penalty ratio");
+    restitution              = prm.get_double("Restitution coefficient");
+    tangential_damping_ratio = prm.get_double("Tangential damping ratio");
   }
 
   void

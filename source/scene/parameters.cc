@@ -436,6 +436,19 @@ namespace fdem
                       "as a multiple of E/h, h the size of the two elements "
                       "[-]. Larger is closer to the continuum and needs a "
                       "smaller step.");
+    prm.declare_entry(
+      "Vibration damping ratio",
+      "0.5",
+      Double(0, 1),
+      "Free fragments of this body (pieces without a boundary condition: "
+      "blocks, boulders): fraction of critical damping of their lowest "
+      "elastic mode, estimated as pi c_s / L for a fragment of size L, by a "
+      "mass-proportional dashpot on the velocity relative to the "
+      "fragment's rigid-body motion (free flight, sliding and rolling are "
+      "not damped; higher modes less). It stands for the dissipation of "
+      "rock blocks in contact and keeps Coulomb friction on stiff penalty "
+      "contacts from exciting a flutter that ratchets a block down a "
+      "slope. Supported bodies are not damped [-].");
     prm.declare_entry("Initial velocity",
                       "0, 0",
                       two_doubles,
@@ -454,6 +467,7 @@ namespace fdem
     material.viscosity      = prm.get_double("Viscosity");
     gravity_factor          = prm.get_double("Gravity factor");
     bond_penalty_factor     = prm.get_double("Bond penalty factor");
+    vibration_damping_ratio = prm.get_double("Vibration damping ratio");
     base_region_factor      = prm.get_double("Base region factor");
     initial_velocity        = get_pair(prm, "Initial velocity");
     const std::string where = "subsection 'Body " + body_name + "': ";

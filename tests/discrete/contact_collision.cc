@@ -34,7 +34,8 @@ main(int argc, char **argv)
     fdem_test::body_prm("b", E, rho, std::to_string(-v) + ", 0") +
     "subsection Initial state\n set Static solve = false\nend\n"
     "subsection Contact\n set Penalty factor = " +
-    std::to_string(pf) + "\n set Friction angle = 0\nend\n";
+    std::to_string(pf) +
+    "\n set Friction angle = 0\n set Restitution coefficient = 1\nend\n";
   fdem::Simulation sim(fdem::Parameters::from_string(prm, "."));
   sim.initialize();
   const auto &s = sim.state();

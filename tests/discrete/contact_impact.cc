@@ -5,8 +5,10 @@
 // loading branch p a and unloading branch A a^B of eq. 1), for two impact
 // speeds. The contact is made soft against the block (penalty 1e-3 E), so
 // that the impact is a one-degree-of-freedom event and little energy is left
-// in the block's vibration. The energy balance (kinetic, contact, impact
-// dissipation) closes.
+// in the block's vibration. The restitution of the bodies' rebound is set
+// to 1, so that the law on the contact spring acts alone (tests/discrete/
+// contact_restitution checks the restitution coefficient at the defaults).
+// The energy balance (kinetic, contact, impact dissipation) closes.
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
 
@@ -35,6 +37,7 @@ namespace
       "subsection Rigid walls\n set Names = floor\nend\n"
       "subsection Rigid wall floor\n set Points = -1, 0; 2, 0\nend\n"
       "subsection Contact\n set Penalty factor = 0.001\n"
+      " set Restitution coefficient = 1\n"
       " set Unloading exponent = " +
       std::to_string(B) + "\nend\n";
     fdem::Simulation sim(fdem::Parameters::from_string(prm, "."));

@@ -4,9 +4,9 @@
 // slope below 1 mm over 5 s. Above it (theta = 40 deg) the block slides with
 // the acceleration g (sin theta - tan phi cos theta) of a rigid block, to
 // 2 %, measured from the centre-of-mass velocity between 0.2 s and 1.2 s.
-// The sliding block carries a viscosity (3e5 Pa s): undamped, Coulomb
-// friction on a stiff penalty contact excites a flutter of the elastic
-// block (it hops along the slope; see doc/contact.md).
+// Both at the scene defaults (no viscosity: the contact's restitution and
+// damping and the block's vibration damping keep Coulomb friction on the
+// stiff penalty from exciting a flutter, doc/contact.md).
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
 
@@ -28,11 +28,7 @@ namespace
     return std::string("subsection Scene\n set Mesh file = block.geo\n"
                        " set Gravity = 0, -9.81\nend\n"
                        "subsection Bodies\n set Names = block\nend\n") +
-           fdem_test::body_prm("block",
-                               1e9,
-                               2700,
-                               "0, 0",
-                               relax ? "" : " set Viscosity = 3e5\n") +
+           fdem_test::body_prm("block", 1e9, 2700) +
            "subsection Initial state\n set Static solve = false\n"
            " set Dynamic relaxation = " +
            (relax ? "true" : "false") +

@@ -4,6 +4,7 @@
 #include <fdem/core/force_contributor.h>
 #include <fdem/discrete/contact_search.h>
 #include <fdem/discrete/joint_shear_law.h>
+#include <fdem/discrete/rigid_body_contact_damping.h>
 
 #include <array>
 #include <cstdint>
@@ -40,7 +41,10 @@ namespace fdem
       double tan_friction     = 0.577;
       double exponent         = 1; // B
       double tangential_ratio = 1;
-      double damping_ratio    = 0;
+      // Restitution of the bodies' rebound and fraction of critical
+      // damping of their tangential motion (RigidBodyContactDamping).
+      double restitution        = 1;
+      double tangential_damping = 0;
     };
 
     ContactSearch &
@@ -59,6 +63,21 @@ namespace fdem
     set_n_owners(unsigned int n);
     void
     set_law(unsigned int a, unsigned int b, const Law &law);
+
+    // The fragments for the restitution and damping in their rigid motion
+    // (see RigidBodyContactDamping::set_fragments); called again when
+    // fragments break apart.
+    void
+    set_fragments(const FreeFragments &f)
+    {
+      rigid_damping.set_fragments(f);
+    }
+    // The free fragments in the first approach and rebound of an impact.
+    const std::vector<char> &
+    impacting_fragments() const
+    {
+      return rigid_damping.impacting_fragments();
+    }
 
     // A joint between two owners. The joint points are the contact
     // triangles of the owner of lower index with a free edge whose two
@@ -234,9 +253,21 @@ namespace fdem
     };
     struct Pending
     {
-      History      h;
-      double       slip    = 0;
-      double       damping = 0; // normal damping force [N/m]
+      History h;
+      double  slip = 0;
+      // Relative tangential and normal velocity at the contact with the
+      // old half-step velocities: the work of the contact's forces over
+      // the step uses the mean of the old and new half-step velocities,
+      // (x(n+1) - x(n-1)) / (2 dt), which is what the central difference
+      // scheme's kinetic energy takes (with the new ones alone the work
+      // is biased by dt^2 f M^-1 f / 2 per step, first order in dt).
+      double vt_old = 0;
+      // For RigidBodyContactDamping: the cap of T, the first node of the
+      // first target, the other owner, the force-weighted point and the
+      // two sides' velocities there (old half-step).
+      double       Tmax   = 0;
+      unsigned int node_t = 0, other = 0;
+      double       P[2] = {0, 0}, vc[2] = {0, 0}, vt[2] = {0, 0};
       double       t[2] = {0, 0}, n[2] = {0, 0};
       unsigned int begin = 0, end = 0; // into levers
       double       normal      = 0;
@@ -279,9 +310,16 @@ namespace fdem
     std::vector<History>      history;
     std::vector<Pending>      pending;
 
+    // A nodal force and its power with the old half-step velocities.
+    struct NodalForce
+    {
+      unsigned int node;
+      double       gx, gy;
+      double       power_old;
+    };
     // Impact law: nodal forces removed by the unloading factor this step,
     // whose work over the step is the impact dissipation.
-    std::vector<std::pair<unsigned int, std::array<double, 2>>> removed;
+    std::vector<NodalForce> removed;
     // Per contact, the nodes its tangential and damping forces act on and
     // their weights, for the work of those forces over the step.
     std::vector<std::pair<unsigned int, double>> levers;
@@ -297,29 +335,31 @@ namespace fdem
     {
       unsigned int node, wall;
       double       gx, gy;
+      double       power_old;
     };
     // Forces of wall contacts on body nodes this step.
     std::vector<WallAdd>  wall_adds;
     std::vector<WallLoad> wall_loads_;
     struct ContactChunk
     {
-      std::vector<NodalAdd>                                       adds;
-      std::vector<WallAdd>                                        wall_adds;
-      std::vector<std::pair<unsigned int, std::array<double, 2>>> removed;
-      std::vector<std::pair<unsigned int, double>>                levers;
-      unsigned int active_pairs = 0;
-      std::size_t  k0 = 0, k1 = 0;
-      Overlap      overlap; // deepest in this chunk, first in loop order
+      std::vector<NodalAdd>                        adds;
+      std::vector<WallAdd>                         wall_adds;
+      std::vector<NodalForce>                      removed;
+      std::vector<std::pair<unsigned int, double>> levers;
+      unsigned int                                 active_pairs = 0;
+      std::size_t                                  k0 = 0, k1 = 0;
+      Overlap overlap; // deepest in this chunk, first in loop order
     };
     std::vector<ContactChunk> contact_chunks;
 
-    double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0,
-           dissipated_damping   = 0;
-    unsigned int active_pairs   = 0;
-    double       seconds_total  = 0;
-    double       seconds_search = 0;
-    double       sum_normal     = 0;
-    Overlap      largest_overlap_;
+    double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0;
+    RigidBodyContactDamping                       rigid_damping;
+    std::vector<RigidBodyContactDamping::Contact> damped_contacts;
+    unsigned int                                  active_pairs   = 0;
+    double                                        seconds_total  = 0;
+    double                                        seconds_search = 0;
+    double                                        sum_normal     = 0;
+    Overlap                                       largest_overlap_;
   };
 } // namespace fdem
 

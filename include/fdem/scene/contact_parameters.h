@@ -14,15 +14,19 @@ namespace fdem
 {
   // The contact law between two bodies (or a body and a rigid wall):
   // normal penalty of the Munjiza-Andrews potential, Coulomb friction with a
-  // tangential penalty, and the unloading exponent B of the dissipative
-  // impact law of Lisjak & Grasselli (2010).
+  // tangential penalty, the restitution coefficient of the bodies' rebound
+  // and the damping of their tangential motion on the contact (in their
+  // rigid-body motion, RigidBodyContactDamping), and the unloading exponent
+  // B of the dissipative impact law of Lisjak & Grasselli (2010) on the
+  // contact spring.
   struct ContactLawParameters
   {
     double penalty_factor;
     double friction_angle; // [deg]
     double unloading_exponent;
     double tangential_ratio;
-    double damping_ratio;
+    double restitution;
+    double tangential_damping_ratio;
     static void
     declare(dealii::ParameterHandler &prm);
     void

@@ -130,8 +130,11 @@ namespace fdem
     // viscosity are multiplied by this factor (material holds the scaled
     // values, so wave speeds stay and the impedance rho c grows by it) and
     // gravity is zero (gravity_factor is set to 0).
-    double                base_region_factor;
-    double                bond_penalty_factor;
+    double base_region_factor;
+    double bond_penalty_factor;
+    // Fraction of critical damping of the lowest elastic mode of a free
+    // fragment of this body (FragmentVibrationDamping).
+    double                vibration_damping_ratio;
     std::array<double, 2> initial_velocity;
     FractureParameters    fracture;
     static void

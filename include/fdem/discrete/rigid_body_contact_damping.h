@@ -1,0 +1,148 @@
+#ifndef fdem_discrete_rigid_body_contact_damping_h
+#define fdem_discrete_rigid_body_contact_damping_h
+
+#include <fdem/core/nodal_state.h>
+#include <fdem/discrete/free_fragments.h>
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace fdem
+{
+  class CheckpointGroup;
+
+  // Dissipation of contacts in the rigid-body motion of the fragments they
+  // join (doc/contact.md, "Restitution and contact damping"). A penalty
+  // contact between deformable bodies stores only part of an impact's
+  // energy in its spring (at p = E most of it goes into the bodies and comes
+  // back as rebound and vibration), so a law on the contact spring alone
+  // (Lisjak & Grasselli 2010) cannot set the rebound of the bodies; and the
+  // bodies' rigid modes on their contact springs (bounce, shear, rocking)
+  // are undamped, which lets Coulomb friction ratchet a block down a slope.
+  // Two effects act on the relative motion of the fragments as rigid
+  // bodies at each contact (a free fragment's velocity field V + omega x r;
+  // a supported fragment, one with a boundary condition, and a rigid wall
+  // move with their local velocity at the contact and take no reaction, as
+  // a support of infinite mass):
+  //
+  //  - restitution (Newton's law, e.g. Goldsmith 1960): in each approach and
+  //    rebound cycle of a pair of fragments, the rebound rate of the pair
+  //    (the normal-force weighted relative normal velocity at its contacts)
+  //    is held at e times the largest approach rate of the cycle by a brake
+  //    that cancels at most the contact's own push; the bounce of a resting
+  //    block decays by e per cycle, and nothing holds bodies that separate
+  //    for another reason (a support accelerating away faster than g);
+  //  - a tangential dashpot per contact, a fraction xi of the critical
+  //    damping of the pair's tangential rigid mode on its stick springs,
+  //    within the Coulomb (or joint) cap, so that it damps stick vibration
+  //    and adds nothing to sliding friction (Cundall & Strack 1979 damp
+  //    contacts likewise, on the relative velocity of rigid particles).
+  //
+  // Both are explicit in the rigid modes of the pair; the damping ratio is
+  // lowered where the pair's mode would otherwise limit the step (damped
+  // central difference: omega dt <= 2 (sqrt(1 + xi^2) - xi)), so they never
+  // lower the stable step. The work they do is computed exactly from the
+  // rigid modes with the mean of the old and new half-step velocities.
+  class RigidBodyContactDamping
+  {
+  public:
+    // The free fragments (owned by the caller, updated when fragments
+    // break apart; call again then).
+    void
+    set_fragments(const FreeFragments &f);
+
+    bool
+    enabled() const
+    {
+      return fragments != nullptr && fragments->n_free() > 0;
+    }
+
+    // Per free fragment: whether it is in the first approach and rebound
+    // of an impact at this step.
+    const std::vector<char> &
+    impacting_fragments() const
+    {
+      return impacting;
+    }
+
+    // One active contact of the step, on its contactor side c and target
+    // side t: owners of the two sides' first nodes (node index; >= n_nodes
+    // for a wall), the force-weighted point, the unit normal n of the force
+    // on c and the tangent, the normal force magnitude (on c along n), the
+    // tangential force T along t on c and its cap, the stick stiffness, the
+    // local velocities of the two sides at the point (old half-step), and
+    // the law's restitution and tangential damping ratio.
+    struct Contact
+    {
+      unsigned int node_c, node_t;
+      unsigned int owner_c, owner_t;
+      double       P[2], n[2], t[2];
+      double       N, T, Tmax, kt;
+      double       vc[2], vt[2];
+      double       restitution, tangential_ratio;
+      // The forces this adds on c at P (normal brake, tangential dashpot),
+      // filled by add_forces(); the opposite acts on t.
+      double brake = 0, dashpot = 0;
+    };
+
+    // Adds the forces of the step for `contacts` (the active contacts, in
+    // a fixed order) to s.fx, s.fy.
+    void
+    add_forces(NodalState &s, double dt, std::vector<Contact> &contacts);
+
+    // The work of the forces of the step (exact, from the rigid modes).
+    void
+    end_step(const NodalState &s);
+
+    // Dissipated by the restitution brake and by the tangential dashpots;
+    // the work the supports did through them [J/m].
+    double dissipated_restitution = 0, dissipated_dashpot = 0, support_work = 0;
+
+    void
+    save(const CheckpointGroup &g) const;
+    void
+    load(const CheckpointGroup &g);
+
+  private:
+    // Force and torque of the step on each free fragment, per mechanism
+    // (0: restitution brake, 1: tangential dashpot).
+    struct Load
+    {
+      double F[2][2] = {{0, 0}, {0, 0}}, tau[2] = {0, 0};
+    };
+    // Velocity of side `node` at P: rigid for a free fragment, else the
+    // local velocity given.
+    void
+    velocity_at(unsigned int  node,
+                const double *P,
+                const double *local,
+                double       *v) const;
+
+    const FreeFragments              *fragments = nullptr;
+    std::vector<FreeFragments::Rigid> rigid;
+    std::vector<Load>                 loads;
+    std::vector<char>                 loaded, impacting;
+
+    // Per pair of fragments (labels, the lower first) in contact: the
+    // largest approach rate of the current cycle, and whether the cycle is
+    // in its rebound.
+    struct Cycle
+    {
+      double        approach  = 0;
+      bool          rebound   = false;
+      bool          seen      = false;
+      unsigned long last_step = 0;
+      bool          capped    = false; // the rebound reached its cap
+      bool          first     = true;  // the first cycle of an event
+    };
+    // Steps out of contact after which a pair's cycle is forgotten.
+    static constexpr unsigned long           forget_after = 100000;
+    std::unordered_map<std::uint64_t, Cycle> cycles;
+
+    // The work of the step: dissipation estimates against supports.
+    double last_dt = 0, step_support_work[2] = {0, 0};
+  };
+} // namespace fdem
+
+#endif

@@ -1,0 +1,85 @@
+#include <fdem/discrete/fragment_vibration_damping.h>
+#include <fdem/io/checkpoint.h>
+
+#include <algorithm>
+
+namespace fdem
+{
+  void
+  FragmentVibrationDamping::set_fragments(const FreeFragments       &f,
+                                          const std::vector<double> &xi)
+  {
+    fragments = &f;
+    ratio.assign(f.n_free(), 0.);
+    for (unsigned int g = 0; g < f.n_free(); ++g)
+      for (unsigned int k = f.begin(g); k < f.end(g); ++k)
+        ratio[g] = std::max(ratio[g], xi[f.nodes()[k]]);
+    force.assign(2 * f.nodes().size(), 0.);
+  }
+
+  void
+  FragmentVibrationDamping::add_forces(NodalState &s, const double dt)
+  {
+    power_old = 0;
+    last_dt   = dt;
+    std::fill(force.begin(), force.end(), 0.);
+    if (!fragments || fragments->n_free() == 0 || !(dt > 0))
+      return;
+    fragments->rigid_states(s, {}, rigid);
+    const auto &nodes = fragments->nodes();
+    for (unsigned int f = 0; f < fragments->n_free(); ++f)
+      {
+        const double alpha =
+          std::min(2 * ratio[f] * fragments->lowest_frequency(f), 1 / dt);
+        if (!(alpha > 0) || (exempt && f < exempt->size() && (*exempt)[f]))
+          continue;
+        const auto &r = rigid[f];
+        for (unsigned int k = fragments->begin(f); k < fragments->end(f); ++k)
+          {
+            const unsigned int i  = nodes[k];
+            const double       ux = r.vx - r.omega * (s.y[i] - r.y);
+            const double       uy = r.vy + r.omega * (s.x[i] - r.x);
+            const double       gx = -alpha * s.mass[i] * (s.vx[i] - ux);
+            const double       gy = -alpha * s.mass[i] * (s.vy[i] - uy);
+            s.fx[i] += gx;
+            s.fy[i] += gy;
+            force[2 * k]     = gx;
+            force[2 * k + 1] = gy;
+            power_old += gx * s.vx[i] + gy * s.vy[i];
+          }
+      }
+  }
+
+  void
+  FragmentVibrationDamping::end_step(const NodalState &s)
+  {
+    if (!fragments || fragments->n_free() == 0)
+      return;
+    // The work with the mean of the old and new half-step velocities.
+    const auto &nodes     = fragments->nodes();
+    double      power_new = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      power_new +=
+        force[2 * k] * s.vx[nodes[k]] + force[2 * k + 1] * s.vy[nodes[k]];
+    dissipated -= 0.5 * (power_old + power_new) * last_dt;
+  }
+
+  void
+  FragmentVibrationDamping::energy(const NodalState &,
+                                   std::vector<EnergyTerm> &terms) const
+  {
+    terms.push_back({"vibration damping", dissipated, EnergyTerm::dissipated});
+  }
+
+  void
+  FragmentVibrationDamping::save(const CheckpointGroup &g) const
+  {
+    g.write("dissipated", dissipated);
+  }
+
+  void
+  FragmentVibrationDamping::load(const CheckpointGroup &g)
+  {
+    g.read("dissipated", dissipated);
+  }
+} // namespace fdem

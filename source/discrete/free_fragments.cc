@@ -1,0 +1,130 @@
+#include <fdem/discrete/free_fragments.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace fdem
+{
+  void
+  FreeFragments::set(const std::vector<std::uint32_t> &node_label,
+                     const std::vector<bool>          &supported,
+                     const std::vector<double>        &X,
+                     const std::vector<double>        &Y,
+                     const std::vector<double>        &shear_wave_speed)
+  {
+    label_of_node                    = node_label;
+    const std::size_t             nn = node_label.size();
+    std::map<std::uint32_t, bool> is_supported;
+    for (std::size_t i = 0; i < nn; ++i)
+      is_supported[node_label[i]] = is_supported[node_label[i]] || supported[i];
+    std::map<std::uint32_t, int> index;
+    labels.clear();
+    for (const auto &[l, sup] : is_supported)
+      if (!sup)
+        {
+          index[l] = labels.size();
+          labels.push_back(l);
+        }
+    fragment_of_node.assign(nn, -1);
+    std::vector<unsigned int> count(labels.size() + 1, 0);
+    for (std::size_t i = 0; i < nn; ++i)
+      {
+        const auto it = index.find(node_label[i]);
+        if (it != index.end())
+          {
+            fragment_of_node[i] = it->second;
+            ++count[it->second + 1];
+          }
+      }
+    begin_.assign(labels.size() + 1, 0);
+    for (std::size_t f = 0; f < labels.size(); ++f)
+      begin_[f + 1] = begin_[f] + count[f + 1];
+    nodes_.resize(begin_.back());
+    std::vector<unsigned int> pos(begin_.begin(), begin_.end() - 1);
+    for (std::size_t i = 0; i < nn; ++i)
+      if (fragment_of_node[i] >= 0)
+        nodes_[pos[fragment_of_node[i]]++] = i;
+    omega1.assign(labels.size(), 0.);
+    for (std::size_t f = 0; f < labels.size(); ++f)
+      {
+        double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, cs = 0;
+        for (unsigned int k = begin_[f]; k < begin_[f + 1]; ++k)
+          {
+            const unsigned int i = nodes_[k];
+            x0                   = std::min(x0, X[i]);
+            x1                   = std::max(x1, X[i]);
+            y0                   = std::min(y0, Y[i]);
+            y1                   = std::max(y1, Y[i]);
+            cs                   = std::max(cs, shear_wave_speed[i]);
+          }
+        const double L = std::max(x1 - x0, y1 - y0);
+        omega1[f]      = L > 0 ? M_PI * cs / L : 0;
+      }
+  }
+
+  void
+  FreeFragments::rigid_states(const NodalState        &s,
+                              const std::vector<char> &want,
+                              std::vector<Rigid>      &out) const
+  {
+    out.resize(labels.size());
+    for (std::size_t f = 0; f < labels.size(); ++f)
+      {
+        if (!want.empty() && !want[f])
+          continue;
+        // Moments about the first node (one pass; no cancellation for a
+        // fragment far from the origin).
+        const unsigned int i0 = nodes_[begin_[f]];
+        const double       ox = s.x[i0], oy = s.y[i0];
+        double M = 0, mx = 0, my = 0, px = 0, py = 0, mr2 = 0, l = 0;
+        for (unsigned int k = begin_[f]; k < begin_[f + 1]; ++k)
+          {
+            const unsigned int i = nodes_[k];
+            const double       m = s.mass[i];
+            const double       x = s.x[i] - ox, y = s.y[i] - oy;
+            M += m;
+            mx += m * x;
+            my += m * y;
+            px += m * s.vx[i];
+            py += m * s.vy[i];
+            mr2 += m * (x * x + y * y);
+            l += m * (x * s.vy[i] - y * s.vx[i]);
+          }
+        auto &r         = out[f];
+        r.M             = M;
+        r.vx            = px / M;
+        r.vy            = py / M;
+        const double cx = mx / M, cy = my / M;
+        r.x = ox + cx;
+        r.y = oy + cy;
+        // Parallel axes: about the centre of mass.
+        r.I     = mr2 - M * (cx * cx + cy * cy);
+        r.omega = r.I > 0 ? (l - (cx * py - cy * px)) / r.I : 0;
+      }
+  }
+
+  void
+  FreeFragments::accelerations(const NodalState        &s,
+                               const std::vector<char> &want,
+                               std::vector<Rigid>      &out) const
+  {
+    for (std::size_t f = 0; f < labels.size(); ++f)
+      {
+        if (!want.empty() && !want[f])
+          continue;
+        auto  &r    = out[f];
+        double F[2] = {0, 0}, tau = 0;
+        for (unsigned int k = begin_[f]; k < begin_[f + 1]; ++k)
+          {
+            const unsigned int i = nodes_[k];
+            F[0] += s.fx[i];
+            F[1] += s.fy[i];
+            tau += (s.x[i] - r.x) * s.fy[i] - (s.y[i] - r.y) * s.fx[i];
+          }
+        r.ax    = F[0] / r.M;
+        r.ay    = F[1] / r.M;
+        r.alpha = r.I > 0 ? tau / r.I : 0;
+      }
+  }
+} // namespace fdem
