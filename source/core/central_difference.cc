@@ -3,6 +3,7 @@
 #include <fdem/core/parallel.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -165,14 +166,24 @@ namespace fdem
         x_old = s.x;
         y_old = s.y;
       }
-    double *x = s.x.data(), *y = s.y.data();
+    // The drift is where a NaN or Inf of any force, velocity or prescribed
+    // motion reaches the positions, which the contact search casts to
+    // grid cells in the next step: a bad value is flagged here, every step
+    // (one comparison per node), and the driver stops before using it.
+    double           *x = s.x.data(), *y = s.y.data();
+    std::atomic<bool> finite{true};
     parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
+      double sum = 0;
       for (std::size_t i = i0; i < i1; ++i)
         {
           x[i] += dt * vx[i];
           y[i] += dt * vy[i];
+          sum += x[i] * 0 + y[i] * 0;
         }
+      if (!(sum == 0))
+        finite.store(false, std::memory_order_relaxed);
     });
+    finite_ = finite.load();
     s.time += dt;
     ++s.step;
     for (auto *c : contributors)
@@ -254,7 +265,14 @@ namespace fdem
             wy[i] = ky * s.inv_mass[i];
           }
         const double lambda_new = den > 0 ? num / den : 0;
-        const bool   converged =
+        // A NaN (forces of an element that the probe inverted) is a failed
+        // estimate, not a frequency to skip.
+        if (!std::isfinite(lambda_new))
+          {
+            lambda = lambda_new;
+            break;
+          }
+        const bool converged =
           it > 20 && std::abs(lambda_new - lambda) < 1e-5 * lambda_new;
         lambda = std::max(lambda, lambda_new);
         if (converged)

@@ -1,3 +1,4 @@
+#include <fdem/core/errors.h>
 #include <fdem/core/parallel.h>
 #include <fdem/discrete/contact_search.h>
 #include <fdem/fe/body.h>
@@ -357,6 +358,20 @@ namespace fdem
         ymin = std::min(ymin, b[2]);
         ymax = std::max(ymax, b[3]);
       }
+    // The grid indices below are casts of coordinates: a position that is
+    // not finite, or a scene spread over more than 2^31 cells of the
+    // largest box, would be undefined behaviour there. The driver's
+    // per-step guard stops a NaN or Inf before it gets here; this is the
+    // last line.
+    if (!std::isfinite(xmin + xmax + ymin + ymax + D) ||
+        !(D > 0 && (xmax - xmin) <= 1e9 * D && (ymax - ymin) <= 1e9 * D))
+      throw RunError("contact search: the surface triangles span (" +
+                     std::to_string(xmin) + ", " + std::to_string(ymin) +
+                     ") to (" + std::to_string(xmax) + ", " +
+                     std::to_string(ymax) +
+                     ") m, which is not finite or more than 1e9 times the "
+                     "largest triangle: a position is NaN or Inf, or a body "
+                     "has flown off");
     // Cell size: the largest box, grown if the grid would have many more
     // cells than triangles (which keeps the cost linear in nt).
     double       h  = D;

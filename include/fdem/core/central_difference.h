@@ -41,6 +41,14 @@ namespace fdem
     void
     step(NodalState &s, double dt, bool keep_level = false);
 
+    // Whether every position after the last step is finite (no NaN or Inf
+    // came in through a force, a velocity or a prescribed motion).
+    bool
+    state_finite() const
+    {
+      return finite_;
+    }
+
     // Kinetic energy at the integer time level n of the last step, in the
     // product form 1/2 m v(n-1/2).v(n+1/2): together with the potential
     // energy at x(n) it is exactly conserved by leap-frog for a linear
@@ -96,6 +104,7 @@ namespace fdem
   private:
     std::vector<double> vx_old, vy_old, x_old, y_old;
     bool                have_old = false;
+    bool                finite_  = true;
 
     // Damped nodes: the summed matrix per node and the contributors that
     // fed it, with their own parts (for the dissipation of each).

@@ -1,6 +1,7 @@
 #ifndef fdem_core_simulation_h
 #define fdem_core_simulation_h
 
+#include <fdem/core/errors.h>
 #include <fdem/core/force_contributor.h>
 #include <fdem/core/nodal_state.h>
 #include <fdem/scene/parameters.h>
@@ -17,16 +18,6 @@ namespace fdem
   class CohesiveInterfaces;
   class Fragments;
   class PotentialContactForce;
-
-  // A run stopped by a blow-up check (NaN or Inf in the state, an inverted
-  // element, energy growth beyond the work put in, a contact overlap deeper
-  // than the limit): the message says what, where, when and the likely
-  // cause. The output written before the check is kept; fdem exits with 3.
-  class RunError : public std::runtime_error
-  {
-  public:
-    using std::runtime_error::runtime_error;
-  };
 
   // What a run reports at its end.
   struct RunSummary
