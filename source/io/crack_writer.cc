@@ -107,13 +107,11 @@ namespace fdem
   }
 
   FragmentLog::FragmentLog(const std::string &file, const bool append)
-      : out(file, append ? std::ios::app : std::ios::out)
+      : out(file, append)
   {
-    if (!out)
-      throw InputError(file + ": cannot write the fragment CSV");
     if (!append)
-      out << "time,step,fragments,largest_mass,median_mass,smallest_mass,"
-             "n_above_50pct,n_10_to_50pct,n_1_to_10pct,n_below_1pct\n";
+      out.write("time,step,fragments,largest_mass,median_mass,smallest_mass,"
+                "n_above_50pct,n_10_to_50pct,n_1_to_10pct,n_below_1pct\n");
   }
 
   void
@@ -152,15 +150,14 @@ namespace fdem
                   classes[1],
                   classes[2],
                   classes[3]);
-    out << buf << std::flush;
+    out.write(buf);
   }
 
-  TrajectoryLog::TrajectoryLog(const std::string &file)
-      : out(file)
+  TrajectoryLog::TrajectoryLog(const std::string &file, const bool append)
+      : out(file, append)
   {
-    if (!out)
-      throw InputError(file + ": cannot write the trajectory CSV");
-    out << "time,fragment,mass,cx,cy,vx,vy,omega,kinetic,parent\n";
+    if (!append)
+      out.write("time,fragment,mass,cx,cy,vx,vy,omega,kinetic,parent\n");
   }
 
   void
@@ -190,21 +187,23 @@ namespace fdem
                       f.parent);
         rows += buf;
       }
-    out << rows << std::flush;
+    if (!rows.empty())
+      out.write(rows);
   }
 
   WallLog::WallLog(const std::string              &file,
-                   const std::vector<std::string> &walls)
-      : out(file)
+                   const std::vector<std::string> &walls,
+                   const bool                      append)
+      : out(file, append)
   {
-    if (!out)
-      throw InputError(file + ": cannot write the wall CSV");
-    out << "time";
+    if (append)
+      return;
+    std::string header = "time";
     for (const auto &w : walls)
       for (const char *c :
            {"_fx", "_fy", "_impulse_x", "_impulse_y", "_energy"})
-        out << "," << w << c;
-    out << "\n";
+        header += "," + w + c;
+    out.write(header + "\n");
   }
 
   void
@@ -220,6 +219,6 @@ namespace fdem
           std::snprintf(buf, sizeof(buf), ",%.9g", v);
           row += buf;
         }
-    out << row << "\n" << std::flush;
+    out.write(row + "\n");
   }
 } // namespace fdem

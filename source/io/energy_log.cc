@@ -6,11 +6,9 @@
 namespace fdem
 {
   EnergyLog::EnergyLog(const std::string &file, const bool append)
-      : out(file, append ? std::ios::app : std::ios::out)
+      : out(file, append)
       , header_written(append)
   {
-    if (!out)
-      throw InputError(file + ": cannot write the energy CSV");
   }
 
   void
@@ -23,13 +21,13 @@ namespace fdem
   {
     if (!header_written)
       {
-        out << "time,step,kinetic";
+        std::string header = "time,step,kinetic";
         for (const auto &t : terms)
-          out << "," << t.name;
-        out << ",balance_error";
+          header += "," + t.name;
+        header += ",balance_error";
         for (const auto &v : series)
-          out << "," << v.first;
-        out << "\n";
+          header += "," + v.first;
+        out.write(header + "\n");
         header_written = true;
       }
     char buf[64];
@@ -48,6 +46,6 @@ namespace fdem
         row += buf;
       }
     row += "\n";
-    out << row << std::flush;
+    out.write(row);
   }
 } // namespace fdem

@@ -1,9 +1,11 @@
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <fdem/core/errors.h>
 #include <fdem/discrete/fragments.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
+#include <fdem/io/output_file.h>
 #include <fdem/io/snapshot_writer.h>
 #include <fdem/scene/parameters.h>
 
@@ -19,16 +21,12 @@ namespace fdem
   write_file_atomically(const std::string &path, const std::string &text)
   {
     const std::string tmp = path + ".tmp";
-    {
-      std::ofstream out(tmp);
-      if (!out)
-        throw InputError(path + ": cannot write the output file");
-      out << text;
-      if (!out)
-        throw InputError(path + ": writing failed (disk full?)");
-    }
+    write_whole_file(tmp, text);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw InputError(path + ": cannot rename the temporary output file");
+      {
+        std::remove(tmp.c_str());
+        throw WriteError(path + ": cannot rename the temporary output file");
+      }
   }
 
   void

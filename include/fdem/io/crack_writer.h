@@ -3,6 +3,7 @@
 
 #include <fdem/core/nodal_state.h>
 #include <fdem/discrete/fragments.h>
+#include <fdem/io/output_file.h>
 
 #include <array>
 #include <fstream>
@@ -59,7 +60,7 @@ namespace fdem
           const std::vector<double>              &body_mass);
 
   private:
-    std::ofstream out;
+    CsvFile out;
   };
 
   // Per-fragment trajectories as CSV (trajectories.csv): one row per
@@ -71,7 +72,7 @@ namespace fdem
   class TrajectoryLog
   {
   public:
-    explicit TrajectoryLog(const std::string &file);
+    explicit TrajectoryLog(const std::string &file, bool append = false);
 
     void
     write(double                                  time,
@@ -79,7 +80,7 @@ namespace fdem
           const std::vector<bool>                &body_fracturable);
 
   private:
-    std::ofstream out;
+    CsvFile out;
   };
 
   // What the rigid walls receive, as CSV (walls.csv): per wall the force
@@ -88,13 +89,15 @@ namespace fdem
   class WallLog
   {
   public:
-    WallLog(const std::string &file, const std::vector<std::string> &walls);
+    WallLog(const std::string              &file,
+            const std::vector<std::string> &walls,
+            bool                            append = false);
 
     void
     write(double time, const std::vector<std::array<double, 5>> &loads);
 
   private:
-    std::ofstream out;
+    CsvFile out;
   };
 } // namespace fdem
 

@@ -2,6 +2,7 @@
 #define fdem_io_energy_log_h
 
 #include <fdem/core/force_contributor.h>
+#include <fdem/io/output_file.h>
 
 #include <fstream>
 #include <string>
@@ -28,8 +29,8 @@ namespace fdem
           const std::vector<std::pair<std::string, double>> &series = {});
 
   private:
-    std::ofstream out;
-    bool          header_written = false;
+    CsvFile out;
+    bool    header_written = false;
   };
 } // namespace fdem
 
