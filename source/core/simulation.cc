@@ -6,6 +6,7 @@
 #include <fdem/boundary/absorbing_boundary.h>
 #include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/core/central_difference.h>
+#include <fdem/core/set_up_checks.h>
 #include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/fragments.h>
@@ -17,12 +18,14 @@
 #include <fdem/io/checkpoint.h>
 #include <fdem/io/crack_writer.h>
 #include <fdem/io/energy_log.h>
+#include <fdem/io/output_file.h>
 #include <fdem/io/snapshot_writer.h>
 #include <fdem/scene/mesh_reader.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -207,6 +210,35 @@ namespace fdem
         }
       return group;
     }
+    // ": line '<a>' in the checkpoint, '<b>' in the scene" for the first
+    // line in which two identities differ.
+    std::string
+    first_difference(const std::string &a, const std::string &b)
+    {
+      std::istringstream ia(a), ib(b);
+      std::string        la, lb;
+      for (;;)
+        {
+          const bool ga = static_cast<bool>(std::getline(ia, la));
+          const bool gb = static_cast<bool>(std::getline(ib, lb));
+          if (!ga && !gb)
+            return "";
+          if (!ga)
+            la = "(nothing)";
+          if (!gb)
+            lb = "(nothing)";
+          if (la != lb || !ga || !gb)
+            return ": '" + la + "' in the checkpoint, '" + lb +
+                   "' in the scene";
+        }
+    }
+    // The CSV series that run() appends to and a restart continues.
+    constexpr const char *csv_series[] = {"energy.csv",
+                                          "fragments.csv",
+                                          "joints.csv",
+                                          "probes.csv",
+                                          "trajectories.csv",
+                                          "walls.csv"};
   } // namespace
 
   struct Simulation::Impl
@@ -238,6 +270,9 @@ namespace fdem
     unsigned long           last_check_step = 0;
     std::vector<double>     x_start, y_start;
     bool                    initialized = false;
+    // The Simulation that owns this, whose check_health() the per-step
+    // finiteness guard calls.
+    Simulation *owner = nullptr;
 
     // What run() has written, kept so that a checkpoint holds it and a
     // restarted run continues the files (see save_checkpoint()).
@@ -249,6 +284,8 @@ namespace fdem
       std::vector<std::pair<double, std::string>> snapshots, cracks, joints;
       std::vector<std::string>   files; // CSV series and their sizes [B]
       std::vector<unsigned long> sizes;
+      // The FNV-1a hash of each series up to its size, one per line.
+      std::string hashes;
     } run_output;
     bool in_run = false;
     // Of the mesh file as read at set-up, for the restart check.
@@ -282,6 +319,23 @@ namespace fdem
     // gives them); raises the running scale of the balance.
     double
     balance_error(std::vector<EnergyTerm> &terms);
+    // Bodies (name, kind, nodes, cells, in order) and force contributors,
+    // one per line, as a checkpoint stores and a restart compares them.
+    std::string
+    scene_identity() const
+    {
+      std::string id;
+      for (const auto &b : bodies)
+        id += "body " + b->parameters.name + " kind " +
+              std::to_string(static_cast<int>(b->parameters.kind)) + " nodes " +
+              std::to_string(b->n_nodes) + " cells " +
+              std::to_string(b->triangulation.n_active_cells()) + "\n";
+      for (const auto &w : prm.contact.walls)
+        id += "rigid wall " + w.name + "\n";
+      for (const auto *c : integrator.contributors)
+        id += "contributor " + c->name() + "\n";
+      return id;
+    }
     std::string
     output_directory() const
     {
@@ -293,8 +347,8 @@ namespace fdem
       : prm(p)
   {
     const std::string mesh_file = prm.resolve(prm.scene.mesh_file);
-    mesh                        = SceneMesh::read(mesh_file);
-    mesh_hash                   = file_hash(mesh_file);
+    mesh      = SceneMesh::read(mesh_file, prm.scene.max_elements);
+    mesh_hash = file_hash(mesh_file);
 
     // Every physical surface must be a body with a material, and every
     // body must be a physical surface.
@@ -373,8 +427,18 @@ namespace fdem
       integrator.contributors.push_back(&absorbing);
     integrator.constraints = &constraints;
     integrator.set_up_damping();
-    for (const auto &p : prm.probes.points)
-      probe_nodes.push_back(nearest_node(p[0], p[1], -1));
+    for (std::size_t k = 0; k < prm.probes.points.size(); ++k)
+      {
+        const auto &p = prm.probes.points[k];
+        check_point_in_mesh(bodies,
+                            s,
+                            p[0],
+                            p[1],
+                            -1,
+                            "probe '" + prm.probes.names[k] + "' at",
+                            prm.file);
+        probe_nodes.push_back(nearest_node(p[0], p[1], -1));
+      }
   }
 
   std::shared_ptr<const TimeHistory>
@@ -385,8 +449,16 @@ namespace fdem
       return nullptr;
     try
       {
-        return std::make_shared<const TimeHistory>(
+        auto h = std::make_shared<const TimeHistory>(
           make_velocity_history(g.spec, prm.base_dir));
+        // A record that starts after the end gives no input at all.
+        if (h->n_samples() > 1 && h->start_time() >= prm.time.end_time)
+          std::cerr << "fdem: warning: " << prm.file << ": subsection '"
+                    << where
+                    << "': the record starts at t = " << h->start_time()
+                    << " s, at or after the end time " << prm.time.end_time
+                    << " s: it gives no input in this run\n";
+        return h;
       }
     catch (const std::exception &e)
       {
@@ -438,7 +510,11 @@ namespace fdem
     const auto hy =
       history(src.ground_motion[1], "Seismic source/Ground motion y");
     for (const auto &p : src.points)
-      constraints.prescribe(nearest_node(p[0], p[1], body), hx, hy);
+      {
+        check_point_in_mesh(
+          bodies, s, p[0], p[1], body, "the seismic source point", prm.file);
+        constraints.prescribe(nearest_node(p[0], p[1], body), hx, hy);
+      }
   }
 
   void
@@ -617,6 +693,7 @@ namespace fdem
             for (const auto &seg : line->cells)
               segments.push_back({{mesh.points[seg[0]], mesh.points[seg[1]]}});
           }
+        check_wall_against_bodies(bodies, s, wp.name, segments, prm.file);
         // Pieces no longer than the largest surface edge keep the grid
         // of the search fine; each piece is the free edge of a triangle
         // reaching into the solid.
@@ -748,6 +825,16 @@ namespace fdem
   Simulation::Impl::step(const double dt, const bool keep_level)
   {
     integrator.step(s, dt, keep_level);
+    // A NaN or Inf stops the run in the step it appears, with the full
+    // checks' message (what, which node, where), before the next step's
+    // contact search casts the positions to grid cells.
+    if (!integrator.state_finite())
+      {
+        owner->check_health();
+        throw RunError(
+          "NaN or Inf in the positions at t = " + std::to_string(s.time) +
+          " s (step " + std::to_string(s.step) + ")");
+      }
     if (interfaces.topology_version() != crack_topology)
       update_crack_surfaces();
   }
@@ -794,13 +881,39 @@ namespace fdem
     integrator.local_damping = ip.relaxation_damping;
     constraints.set_at_rest(true);
     std::vector<double> rx, ry;
-    double              rmax  = 0;
-    unsigned int        worst = 0;
-    unsigned long       k     = 0;
+    double              rmax       = 0;
+    unsigned int        worst      = 0;
+    unsigned long       k          = 0;
+    const auto          t0         = std::chrono::steady_clock::now();
+    auto                last_print = t0;
+    bool                printed    = false;
     for (; k < ip.max_relaxation_steps; ++k)
       {
+        if (const int sig = stop_signal())
+          throw Interrupted(std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                            " during the dynamic relaxation of the initial "
+                            "state, at its step " +
+                            std::to_string(k));
         s.time = 0;
         step(dt, false);
+        if (prm.output.progress && k > 0 && k % 1000 == 0)
+          {
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - last_print).count() > 2)
+              {
+                last_print = now;
+                printed    = true;
+                std::fprintf(stderr,
+                             "\rrelaxation: step %lu of at most %lu, "
+                             "unbalanced force %.3g of the largest nodal "
+                             "weight (tolerance %.3g)   ",
+                             k,
+                             static_cast<unsigned long>(
+                               ip.max_relaxation_steps),
+                             rmax / wmax,
+                             ip.relaxation_tolerance);
+              }
+          }
         if (k % 10 == 0)
           {
             rx = s.fx;
@@ -817,6 +930,8 @@ namespace fdem
               break;
           }
       }
+    if (printed)
+      std::fprintf(stderr, "\n");
     // Not settled: say so. On absorbing boundaries with static reactions
     // the loads then miss what has not reached the boundary yet, and the
     // whole model drifts through the dashpots at (missing load) / (rho c A)
@@ -866,6 +981,7 @@ namespace fdem
   Simulation::Simulation(const Parameters &parameters)
       : impl(std::make_unique<Impl>(parameters))
   {
+    impl->owner = this;
   }
 
   Simulation::~Simulation() = default;
@@ -880,6 +996,21 @@ namespace fdem
     // Contacts that form later are not in the power iteration; their
     // contributors give an upper bound that adds to it (Weyl).
     double lambda = m.integrator.max_eigenvalue(s);
+    // A power iteration that gives no positive, finite frequency has
+    // failed (a sliver element that the finite-difference probe inverts
+    // gives NaN forces); the step would be meaningless (it was 5e29 s).
+    if (m.continuum.n_cells() > 0 && !(lambda > 0 && std::isfinite(lambda)))
+      {
+        std::ostringstream msg;
+        msg << m.prm.file
+            << ": the stable time step cannot be estimated (the power "
+               "iteration on the mesh's stiffness gave a largest eigenvalue of "
+            << lambda << " 1/s^2). The element with the shortest wave "
+            << "transit time is " << thinnest_element(m.bodies, s)
+            << ": a sliver element of nearly no area makes the estimate fail; "
+               "remesh it";
+        throw InputError(msg.str());
+      }
     for (const auto *c : m.integrator.contributors)
       lambda += c->eigenvalue_bound(s);
     m.dt_stable = m.integrator.critical_time_step(lambda);
@@ -888,9 +1019,16 @@ namespace fdem
         if (m.prm.time.time_step > m.dt_stable)
           {
             std::ostringstream msg;
+            // The limit is shown rounded down to 6 digits, so that the
+            // value shown is one that passes.
+            const double unit =
+              std::pow(10., std::floor(std::log10(m.dt_stable)) - 5);
+            const double limit = std::floor(m.dt_stable / unit) * unit;
+            char         text[32];
+            std::snprintf(text, sizeof(text), "%.6g", limit);
             msg << m.prm.file
                 << ": entry 'Time/Time step' = " << m.prm.time.time_step
-                << " s is above the stable limit of this scene, " << m.dt_stable
+                << " s is above the stable limit of this scene, " << text
                 << " s (largest frequency of the mesh and penalties); "
                    "use at most that, or 0 for the automatic step";
             throw InputError(msg.str());
@@ -921,11 +1059,20 @@ namespace fdem
       for (const auto &b : m.bodies)
         if (!b->discontinuous)
           {
+            // A signal stops the solve at its next Newton iteration.
+            const auto checked_forces = [&](NodalState &st) {
+              if (const int sig = stop_signal())
+                throw Interrupted(
+                  std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                  " during the static solve of body '" + b->parameters.name +
+                  "'");
+              forces(st);
+            };
             const auto r =
               solve_geostatic(*b,
                               s,
                               m.constraints,
-                              forces,
+                              checked_forces,
                               m.prm.initial_state.solver_tolerance);
             if (r.newton_iterations > 0 && !r.solved)
               std::cerr << "fdem: warning: the static solve of body '"
@@ -1049,7 +1196,7 @@ namespace fdem
     // its forces give in the same step.
     unsigned int blk = 0, cell = 0;
     const double J = m.continuum.min_jacobian(s, blk, cell);
-    if (m.continuum.n_cells() > 0 && J <= 0)
+    if (m.continuum.n_cells() > 0 && J <= 0 && std::isfinite(J))
       {
         const auto &block = m.continuum.blocks()[blk];
         double      cx = 0, cy = 0;
@@ -1191,15 +1338,32 @@ namespace fdem
     // it are cut off, the PVD collections end at its last snapshot.
     auto      &ro      = m.run_output;
     const bool resumed = ro.resumed;
+    // A series that is shorter than at the checkpoint, or whose rows up
+    // to it differ, belongs to another run (a stale checkpoint beside the
+    // files of a later one): refused rather than padded or mixed.
     if (resumed)
-      for (std::size_t k = 0; k < ro.files.size(); ++k)
-        {
-          const std::string f = dir + "/" + ro.files[k];
-          if (!std::filesystem::exists(f))
-            throw InputError(f + ": missing; a restart continues the files "
-                                 "of the run in the checkpoint's folder");
-          std::filesystem::resize_file(f, ro.sizes[k]);
-        }
+      {
+        std::istringstream hashes(ro.hashes);
+        for (std::size_t k = 0; k < ro.files.size(); ++k)
+          {
+            const std::string f = dir + "/" + ro.files[k];
+            std::string       hash;
+            std::getline(hashes, hash);
+            if (!std::filesystem::exists(f))
+              throw InputError(f + ": missing; a restart continues the "
+                                   "files of the run in the checkpoint's "
+                                   "folder");
+            if (prefix_hash(f, ro.sizes[k]) != hash)
+              throw InputError(
+                f + ": its first " + std::to_string(ro.sizes[k]) +
+                " bytes are not those the checkpoint was written after (the "
+                "file is shorter or was changed, e.g. by a later run into "
+                "this folder): the checkpoint does not belong to these "
+                "files; run the scene again");
+          }
+        for (std::size_t k = 0; k < ro.files.size(); ++k)
+          std::filesystem::resize_file(dir + "/" + ro.files[k], ro.sizes[k]);
+      }
     m.in_run = true;
     struct InRun
     {
@@ -1220,14 +1384,15 @@ namespace fdem
         body_masses.push_back(lumped_mass(b));
         fracturable.push_back(m.bodies[b]->discontinuous);
       }
-    TrajectoryLog            trajectory_log(dir + "/trajectories.csv");
+    TrajectoryLog            trajectory_log(dir + "/trajectories.csv", resumed);
     double                   moving_kinetic = 0;
     std::vector<std::string> wall_names;
     for (const auto &w : m.prm.contact.walls)
       wall_names.push_back(w.name);
     std::unique_ptr<WallLog> wall_log;
     if (m.prm.contact.enabled && !wall_names.empty())
-      wall_log = std::make_unique<WallLog>(dir + "/walls.csv", wall_names);
+      wall_log =
+        std::make_unique<WallLog>(dir + "/walls.csv", wall_names, resumed);
 
     const double t_end        = m.prm.time.end_time;
     const auto   max_steps    = m.prm.time.max_steps;
@@ -1268,30 +1433,30 @@ namespace fdem
     };
     // Series of the contributors that have them (joint slip and stresses)
     // in joints.csv.
-    std::ofstream series_log;
-    auto          write_series = [&]() {
+    CsvFile series_log;
+    auto    write_series = [&]() {
       const auto values = probes();
       if (values.empty())
         return;
       if (!series_log.is_open() && resumed)
-        series_log.open(dir + "/joints.csv", std::ios::app);
+        series_log = CsvFile(dir + "/joints.csv", true);
       if (!series_log.is_open())
         {
-          series_log.open(dir + "/joints.csv");
-          series_log << "time";
+          series_log         = CsvFile(dir + "/joints.csv", false);
+          std::string header = "time";
           for (const auto &v : values)
-            series_log << "," << v.first;
-          series_log << "\n";
+            header += "," + v.first;
+          series_log.write(header + "\n");
         }
       char buf[32];
       std::snprintf(buf, sizeof(buf), "%.9g", s.time);
-      series_log << buf;
+      std::string row = buf;
       for (const auto &v : values)
         {
           std::snprintf(buf, sizeof(buf), ",%.9g", v.second);
-          series_log << buf;
+          row += buf;
         }
-      series_log << "\n" << std::flush;
+      series_log.write(row + "\n");
     };
     // Joint points (slip, stresses) beside the snapshots, with their own
     // PVD collection.
@@ -1333,19 +1498,17 @@ namespace fdem
     // Probes: velocity and acceleration of the nearest nodes at the integer
     // time level t_n between the two half steps kept by the last step,
     // v(t_n) = (v(n-1/2) + v(n+1/2))/2, a(t_n) = (v(n+1/2) - v(n-1/2))/dt.
-    std::ofstream probes;
+    CsvFile probes;
     if (!m.probe_nodes.empty() && resumed)
-      probes.open(dir + "/probes.csv", std::ios::app);
+      probes = CsvFile(dir + "/probes.csv", true);
     else if (!m.probe_nodes.empty())
       {
-        probes.open(dir + "/probes.csv");
-        if (!probes)
-          throw InputError(dir + "/probes.csv: cannot write the probes CSV");
-        probes << "time";
+        probes             = CsvFile(dir + "/probes.csv", false);
+        std::string header = "time";
         for (const auto &name : m.prm.probes.names)
-          probes << "," << name << "_vx," << name << "_vy," << name << "_ax,"
-                 << name << "_ay";
-        probes << "\n";
+          header +=
+            "," + name + "_vx," + name + "_vy," + name + "_ax," + name + "_ay";
+        probes.write(header + "\n");
       }
     auto write_probes = [&]() {
       if (m.probe_nodes.empty() || !m.integrator.has_old_velocities())
@@ -1365,7 +1528,7 @@ namespace fdem
                         (s.vy[i] - oy[i]) / m.dt);
           row += buf;
         }
-      probes << row << "\n" << std::flush;
+      probes.write(row + "\n");
     };
 
     double        next_vtu   = op.vtu_interval > 0 ? op.vtu_interval : t_end;
@@ -1668,6 +1831,7 @@ namespace fdem
         std::filesystem::absolute(m.prm.base_dir).lexically_normal().string());
       g.write("mesh hash", m.mesh_hash);
       g.write("n_nodes", static_cast<unsigned long>(s.n_nodes()));
+      g.write("identity", m.scene_identity());
       std::vector<unsigned int> seeds;
       for (const auto &b : m.prm.bodies)
         seeds.push_back(b.fracture.seed);
@@ -1699,9 +1863,9 @@ namespace fdem
       auto &ro = m.run_output;
       ro.files.clear();
       ro.sizes.clear();
+      ro.hashes.clear();
       if (m.in_run)
-        for (const char *name :
-             {"energy.csv", "fragments.csv", "joints.csv", "probes.csv"})
+        for (const char *name : csv_series)
           {
             const std::string path = m.output_directory() + "/" + name;
             std::error_code   ec;
@@ -1710,6 +1874,7 @@ namespace fdem
               {
                 ro.files.push_back(name);
                 ro.sizes.push_back(size);
+                ro.hashes += prefix_hash(path, size) + "\n";
               }
           }
       const auto g = f.root().group("output");
@@ -1722,6 +1887,7 @@ namespace fdem
         files += name + "\n";
       g.write("csv files", files);
       g.write("csv sizes", ro.sizes);
+      g.write("csv hashes", ro.hashes);
       write_records(g.group("snapshots"), ro.snapshots);
       write_records(g.group("cracks"), ro.cracks);
       write_records(g.group("joints"), ro.joints);
@@ -1757,6 +1923,17 @@ namespace fdem
       if (n != s.n_nodes())
         throw InputError(file + ": the checkpoint has " + std::to_string(n) +
                          " nodes, the scene " + std::to_string(s.n_nodes()));
+      // Bodies by name, order, kind and size, and the force contributors:
+      // a scene that differs in any of them would read the arrays of
+      // another layout.
+      std::string identity;
+      g.read("identity", identity);
+      const std::string here = m.scene_identity();
+      if (identity != here)
+        throw InputError(file + ": the scene does not match the checkpoint" +
+                         first_difference(identity, here) +
+                         "; a restart needs the bodies (names, order, kinds) "
+                         "and force contributors of the run");
     }
     {
       const auto g = f.root().group("state");
@@ -1788,6 +1965,7 @@ namespace fdem
       std::string files;
       g.read("csv files", files);
       g.read("csv sizes", ro.sizes);
+      g.read("csv hashes", ro.hashes);
       ro.files.clear();
       std::istringstream in(files);
       for (std::string name; std::getline(in, name);)

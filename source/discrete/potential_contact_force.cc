@@ -1165,6 +1165,13 @@ namespace fdem
     g.write(
       "largest_overlap",
       std::vector<double>{o.a, double(o.owner), double(o.other), o.x, o.y});
+    const auto &w = wall_loads_;
+    write_member(g, "wall_fx", w, &WallLoad::fx);
+    write_member(g, "wall_fy", w, &WallLoad::fy);
+    write_member(g, "wall_impulse_x", w, &WallLoad::impulse_x);
+    write_member(g, "wall_impulse_y", w, &WallLoad::impulse_y);
+    write_member(g, "wall_energy", w, &WallLoad::energy);
+    write_member(g, "wall_peak_force", w, &WallLoad::peak_force);
   }
 
   void
@@ -1218,6 +1225,18 @@ namespace fdem
     g.read("largest_overlap", o);
     if (o.size() == 5)
       largest_overlap_ = {o[0], unsigned(o[1]), unsigned(o[2]), o[3], o[4]};
+    const std::size_t n_walls = wall_loads_.size();
+    auto             &w       = wall_loads_;
+    read_member(g, "wall_fx", w, &WallLoad::fx);
+    read_member(g, "wall_fy", w, &WallLoad::fy);
+    read_member(g, "wall_impulse_x", w, &WallLoad::impulse_x);
+    read_member(g, "wall_impulse_y", w, &WallLoad::impulse_y);
+    read_member(g, "wall_energy", w, &WallLoad::energy);
+    read_member(g, "wall_peak_force", w, &WallLoad::peak_force);
+    if (w.size() != n_walls)
+      throw InputError(g.file() + ": the checkpoint has the loads of " +
+                       std::to_string(w.size()) + " owners, the scene " +
+                       std::to_string(n_walls));
     // Per-triangle arrays and the contact keys follow from the restored
     // search at the next step (the keys come out as saved, with their
     // histories).

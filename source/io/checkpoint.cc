@@ -1,3 +1,4 @@
+#include <fdem/core/errors.h>
 #include <fdem/io/checkpoint.h>
 
 #include <hdf5.h>
@@ -62,8 +63,98 @@ namespace fdem
     [[noreturn]] void
     fail_write(const std::string &path, const std::string &what)
     {
-      throw std::runtime_error(path + ": writing the checkpoint failed (" +
-                               what + "; disk full?)");
+      throw WriteError(path + ": writing the checkpoint failed (" + what +
+                       "; disk full?)");
+    }
+
+    // A checkpoint starts with a user block that HDF5 leaves alone, where
+    // the file is sealed after it is closed: a magic line, the FNV-1a hash
+    // of every byte after the block and their number. FNV-1a changes with
+    // any single changed byte (each step is a bijection of the running
+    // hash), so a flipped byte, a cut or a padded file is refused before
+    // HDF5 reads it (HDF5's own checks would let a changed number through
+    // and may crash on a changed header).
+    constexpr hsize_t seal_size    = 512;
+    constexpr char    seal_magic[] = "fdem checkpoint, sealed\n";
+
+    std::uint64_t
+    fnv1a(const char *data, const std::size_t n, std::uint64_t h)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          h ^= static_cast<unsigned char>(data[i]);
+          h *= 1099511628211ull;
+        }
+      return h;
+    }
+
+    // The hash and size of the bytes after the seal.
+    std::pair<std::uint64_t, unsigned long long>
+    body_hash(std::FILE *f)
+    {
+      std::uint64_t      h = 1469598103934665603ull;
+      unsigned long long n = 0;
+      std::fseek(f, seal_size, SEEK_SET);
+      char buf[65536];
+      for (std::size_t k; (k = std::fread(buf, 1, sizeof(buf), f)) > 0;)
+        {
+          h = fnv1a(buf, k, h);
+          n += k;
+        }
+      return {h, n};
+    }
+
+    void
+    seal(const std::string &tmp, const std::string &path)
+    {
+      std::FILE *f = std::fopen(tmp.c_str(), "r+b");
+      if (!f)
+        fail_write(path, "reopening it to seal it");
+      const auto [h, n]     = body_hash(f);
+      char block[seal_size] = {};
+      std::snprintf(block,
+                    sizeof(block),
+                    "%sfnv1a64 %016llx\nbytes %llu\n",
+                    seal_magic,
+                    static_cast<unsigned long long>(h),
+                    n);
+      std::fseek(f, 0, SEEK_SET);
+      const bool ok =
+        std::fwrite(block, 1, seal_size, f) == seal_size && std::fflush(f) == 0;
+      if (std::fclose(f) != 0 || !ok)
+        fail_write(path, "writing its seal");
+    }
+
+    void
+    verify_seal(const std::string &path)
+    {
+      std::FILE *f = std::fopen(path.c_str(), "rb");
+      if (!f)
+        throw InputError(path + ": cannot read the checkpoint file");
+      char       block[seal_size] = {};
+      const auto got              = std::fread(block, 1, seal_size, f);
+      const auto [h, n]           = body_hash(f);
+      std::fclose(f);
+      block[seal_size - 1] = 0;
+      const std::string  head(block);
+      unsigned long long stored_h = 0, stored_n = 0;
+      if (got != seal_size || head.rfind(seal_magic, 0) != 0 ||
+          std::sscanf(block + sizeof(seal_magic) - 1,
+                      "fnv1a64 %llx\nbytes %llu",
+                      &stored_h,
+                      &stored_n) != 2)
+        throw InputError(path +
+                         ": not an fdem checkpoint (no seal at its start: "
+                         "damaged, or written by another program or an "
+                         "earlier version)");
+      if (stored_n != n || stored_h != h)
+        throw InputError(
+          path + ": the checkpoint is damaged (" +
+          (stored_n != n ?
+             "it has " + std::to_string(n) +
+               " bytes after its seal, which says " + std::to_string(stored_n) :
+             std::string("its checksum does not match")) +
+          "); restart from an intact copy or run the scene again");
     }
   } // namespace
 
@@ -304,10 +395,13 @@ namespace fdem
     // complete on disk before commit() renames it.
     const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
     H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
-    const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    const hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+    H5Pset_userblock(fcpl, seal_size);
+    const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, fapl);
+    H5Pclose(fcpl);
     H5Pclose(fapl);
     if (f < 0)
-      throw std::runtime_error(tmp + ": cannot create the checkpoint file");
+      throw WriteError(tmp + ": cannot create the checkpoint file");
     return CheckpointFile(f, path, true);
   }
 
@@ -317,6 +411,7 @@ namespace fdem
     quiet();
     if (!std::filesystem::exists(path))
       throw InputError(path + ": no such checkpoint file");
+    verify_seal(path);
     const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0)
       throw InputError(path + ": not an HDF5 file (or unreadable)");
@@ -336,9 +431,17 @@ namespace fdem
         std::remove(tmp.c_str());
         fail_write(path, "closing the file");
       }
+    try
+      {
+        seal(tmp, path);
+      }
+    catch (...)
+      {
+        std::remove(tmp.c_str());
+        throw;
+      }
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw std::runtime_error(path +
-                               ": cannot rename the temporary checkpoint");
+      throw WriteError(path + ": cannot rename the temporary checkpoint");
   }
 
   void
@@ -418,10 +521,18 @@ namespace fdem
   {
     volatile std::sig_atomic_t received_signal = 0;
 
+    // The first SIGINT or SIGTERM sets the flag and puts both signals back
+    // to their default action, so that a second one of either kind stops
+    // the process at once (sigaction is async-signal-safe).
     extern "C" void
     on_stop_signal(const int signal)
     {
-      received_signal = signal;
+      received_signal     = signal;
+      struct sigaction sa = {};
+      sa.sa_handler       = SIG_DFL;
+      sigemptyset(&sa.sa_mask);
+      sigaction(SIGINT, &sa, nullptr);
+      sigaction(SIGTERM, &sa, nullptr);
     }
   } // namespace
 
@@ -431,7 +542,9 @@ namespace fdem
     struct sigaction sa = {};
     sa.sa_handler       = on_stop_signal;
     sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
+    sigaddset(&sa.sa_mask, SIGINT);
+    sigaddset(&sa.sa_mask, SIGTERM);
+    sa.sa_flags = 0;
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
   }

@@ -144,6 +144,19 @@ namespace
                       a.c_str(),
                       b.c_str());
       }
+    // The bar's trajectories are continued too (they were emptied by
+    // every restart before).
+    for (const char *f : {"trajectories.csv"})
+      {
+        const std::string ta = read("results/" + a + "/" + f);
+        const std::string tb = read("results/" + b + "/" + f);
+        same                 = same && !ta.empty() && ta == tb;
+        if (ta != tb)
+          std::printf("%s differs between %s and %s\n",
+                      f,
+                      a.c_str(),
+                      b.c_str());
+      }
     return same;
   }
 } // namespace

@@ -159,8 +159,10 @@ namespace fdem
 
   // SIGINT and SIGTERM: the handlers only set a flag, which the run loop
   // polls; it then writes a checkpoint and stops (fdem exits with 4). The
-  // handler is reset after the first signal, so a second one stops the
-  // process at once.
+  // first signal puts both SIGINT and SIGTERM back to their default
+  // action, so a second one of either stops the process at once. The
+  // set-up (static solve, relaxation) polls the flag too and stops with
+  // Interrupted (fdem exits with 6).
   void
   install_stop_handlers();
   // The signal received (0: none).
