@@ -11,13 +11,16 @@
 //                               later end time or other output settings)
 // Exit codes: 0 done, 1 bad input (or output folder in use), 2 other
 // failure, 3 stopped by a blow-up check, 4 stopped by SIGINT or SIGTERM
-// after writing a checkpoint (see doc/robustness.md).
+// after writing a checkpoint, 5 an output file could not be written, 6
+// stopped by SIGINT or SIGTERM during the set-up, before the run started
+// (see doc/robustness.md).
 //   fdem --method M scene.prm   M = fdem (the default) or a classical method
 //                               of the scene's planar slide: lem,
 //                               pseudo-static, newmark
 #include <fdem/analysis/planar_block.h>
 #include <fdem/core/simulation.h>
 #include <fdem/io/checkpoint.h>
+#include <fdem/io/output_folder.h>
 #include <fdem/scene/classical_methods.h>
 #include <fdem/scene/parameters.h>
 
@@ -26,6 +29,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 
 namespace
@@ -139,6 +143,9 @@ main(int argc, char **argv)
       else
         scene = a;
     }
+  // A file size limit (ulimit -f) makes a write fail with EFBIG, which
+  // the writers report, instead of killing the process mid-row.
+  std::signal(SIGXFSZ, SIG_IGN);
   fdem::Session session(argc, argv, threads);
   if (print)
     {
@@ -150,6 +157,8 @@ main(int argc, char **argv)
       usage();
       return 1;
     }
+  // The output folder's lock, held until the process ends.
+  std::unique_ptr<fdem::OutputFolder> folder;
   try
     {
       if (!restart.empty())
@@ -162,6 +171,7 @@ main(int argc, char **argv)
             std::filesystem::absolute(restart).lexically_normal().parent_path();
           prm.scene.output_directory = dir.parent_path().string();
           prm.scene.name             = dir.filename().string();
+          folder = std::make_unique<fdem::OutputFolder>(dir.string());
           if (prm.checkpoint.on_signal)
             fdem::install_stop_handlers();
           fdem::Simulation sim(prm);
@@ -197,17 +207,21 @@ main(int argc, char **argv)
           return 0;
         }
       prm.output.overwrite = prm.output.overwrite || overwrite;
-      // The files of an earlier run are kept unless asked otherwise.
-      const std::filesystem::path dir =
-        std::filesystem::path(prm.scene.output_directory) / prm.scene.name;
-      std::error_code ec;
-      if (!prm.output.overwrite && std::filesystem::is_directory(dir, ec) &&
-          !std::filesystem::is_empty(dir, ec))
-        throw fdem::InputError(dir.string() +
-                               "/ holds the output of an earlier run: move it "
-                               "away, or run with --overwrite (or set "
-                               "'Output/Overwrite = true' in " +
-                               scene + ")");
+      // The folder is locked before any work; the files of an earlier run
+      // are kept unless asked otherwise, and then removed, so that nothing
+      // of that run (a checkpoint, later snapshots) mixes with this one.
+      const std::string dir = prm.scene.output_directory + "/" + prm.scene.name;
+      folder                = std::make_unique<fdem::OutputFolder>(dir);
+      if (folder->holds_output())
+        {
+          if (!prm.output.overwrite)
+            throw fdem::InputError(dir +
+                                   "/ holds the output of an earlier run: "
+                                   "move it away, or run with --overwrite (or "
+                                   "set 'Output/Overwrite = true' in " +
+                                   scene + ")");
+          folder->remove_earlier_output();
+        }
       if (prm.checkpoint.on_signal)
         fdem::install_stop_handlers();
       fdem::Simulation sim(prm);
@@ -231,6 +245,20 @@ main(int argc, char **argv)
     {
       std::cerr << "fdem: error: " << e.what() << "\n";
       return 1;
+    }
+  catch (const fdem::WriteError &e)
+    {
+      std::cerr << "fdem: run stopped: " << e.what() << "\n"
+                << "fdem: the files written before this point are kept "
+                   "(CSV series up to their last complete row)\n";
+      return 5;
+    }
+  catch (const fdem::Interrupted &e)
+    {
+      std::cerr << "fdem: stopped by " << e.what()
+                << ", before the run started: there is no checkpoint to "
+                   "continue from; run the scene again\n";
+      return 6;
     }
   catch (const std::exception &e)
     {
