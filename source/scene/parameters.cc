@@ -2,7 +2,10 @@
 #include <deal.II/base/utilities.h>
 
 #include <fdem/scene/parameters.h>
+#include <fdem/scene/plausibility.h>
+#include <fdem/scene/scene_includes.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -175,6 +178,13 @@ namespace fdem
                       dealii::Patterns::Anything(),
                       "Folder (relative to the working directory) under "
                       "which the scene's output folder is made.");
+    prm.declare_entry("Maximum number of elements",
+                      "2000000",
+                      Integer(1),
+                      "A .geo file is meshed only if the number of triangles "
+                      "estimated from its meshed boundary is at most this "
+                      "(a mesh size far too small for the geometry would "
+                      "otherwise exhaust the memory inside Gmsh) [-].");
     prm.declare_entry("Gravity",
                       "0, -9.81",
                       two_doubles,
@@ -189,8 +199,21 @@ namespace fdem
     name             = prm.get("Name");
     mesh_file        = prm.get("Mesh file");
     output_directory = prm.get("Output directory");
+    max_elements     = prm.get_integer("Maximum number of elements");
     gravity          = get_pair(prm, "Gravity");
     prm.leave_subsection();
+    // The name is the run's folder inside the output directory: a plain
+    // name, so that an absolute or nested one cannot write elsewhere.
+    bool plain = !name.empty() && name != "." && name != "..";
+    for (const char c : name)
+      plain = plain && (std::isalnum(static_cast<unsigned char>(c)) ||
+                        c == '_' || c == '-' || c == '.');
+    if (!plain)
+      throw InputError("entry 'Scene/Name' = '" + name +
+                       "': expected a plain name (letters, digits, '_', '-', "
+                       "'.'), the folder of the run inside 'Scene/Output "
+                       "directory'; put a path in 'Output directory', not in "
+                       "the name");
     if (mesh_file.empty())
       throw InputError("entry 'Scene/Mesh file' is empty: expected the name "
                        "of a Gmsh .geo or .msh file");
@@ -927,7 +950,7 @@ namespace fdem
   } // namespace
 
   Parameters
-  Parameters::from_string(const std::string &text,
+  Parameters::from_string(const std::string &scene_text,
                           const std::string &base_dir,
                           const std::string &name)
   {
@@ -936,6 +959,7 @@ namespace fdem
     p.base_dir = base_dir.empty() ? "." : base_dir;
     try
       {
+        const std::string text = expand_includes(scene_text, p.base_dir, name);
         // First pass: only the lists of names, to know which subsections
         // to declare.
         ParameterHandler lists;
@@ -992,6 +1016,7 @@ namespace fdem
         for (auto &g : p.seismic_source.ground_motion)
           g.spec.end_time = p.time.end_time;
         p.contact.parse(prm, contact_names);
+        check_plausible(p);
         std::ostringstream all;
         prm.print_parameters(all, ParameterHandler::ShortPRM);
         p.text = all.str();

@@ -29,7 +29,7 @@ namespace fdem
     // Throws InputError naming the file when it cannot be read or has no
     // named physical groups.
     static SceneMesh
-    read(const std::string &file);
+    read(const std::string &file, unsigned long max_elements = 2000000);
 
     const Region *
     find_surface(const std::string &name) const;

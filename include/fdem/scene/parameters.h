@@ -37,6 +37,7 @@ namespace fdem
     std::string           name;
     std::string           mesh_file;
     std::string           output_directory;
+    unsigned long         max_elements;
     std::array<double, 2> gravity;
     static void
     declare(dealii::ParameterHandler &prm);

@@ -1,0 +1,146 @@
+#include <fdem/scene/parameters.h>
+#include <fdem/scene/scene_includes.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace fdem
+{
+  namespace
+  {
+    constexpr unsigned int max_depth = 16;
+
+    // The file an include line names, or "" if the line is not one (the
+    // syntax of deal.II's ParameterHandler: a line that starts with
+    // "include " or "INCLUDE " after blanks, a comment after '#').
+    std::string
+    included_name(std::string line)
+    {
+      if (const auto hash = line.find('#'); hash != std::string::npos)
+        line.erase(hash);
+      const auto b = line.find_first_not_of(" \t\r");
+      if (b == std::string::npos)
+        return "";
+      line.erase(0, b);
+      if (line.compare(0, 8, "include ") != 0 &&
+          line.compare(0, 8, "INCLUDE ") != 0 &&
+          line.compare(0, 8, "include\t") != 0)
+        return "";
+      line.erase(0, 8);
+      const auto e = line.find_last_not_of(" \t\r");
+      const auto s = line.find_first_not_of(" \t\r");
+      return s == std::string::npos ? "" : line.substr(s, e - s + 1);
+    }
+
+    std::string
+    expand(const std::string           &text,
+           const std::filesystem::path &folder,
+           const std::string           &name,
+           std::vector<std::string>    &chain)
+    {
+      std::istringstream in(text);
+      std::ostringstream out;
+      unsigned int       line_no = 0;
+      for (std::string line; std::getline(in, line);)
+        {
+          ++line_no;
+          const std::string inc = included_name(line);
+          if (inc.empty())
+            {
+              out << line << "\n";
+              continue;
+            }
+          const std::string where = (name.empty() ? "" : name + ", ") +
+                                    "line " + std::to_string(line_no) +
+                                    ": include " + inc;
+          std::filesystem::path              p(inc);
+          std::vector<std::filesystem::path> tried;
+          if (p.is_absolute())
+            tried.push_back(p);
+          else
+            {
+              tried.push_back(folder / p);
+              tried.push_back(std::filesystem::current_path() / p);
+            }
+          std::filesystem::path found;
+          std::error_code       ec;
+          for (const auto &t : tried)
+            if (std::filesystem::is_regular_file(t, ec))
+              {
+                found = t;
+                break;
+              }
+          if (found.empty())
+            {
+              std::string list;
+              for (const auto &t : tried)
+                list +=
+                  (list.empty() ? "" : " or ") + t.lexically_normal().string();
+              throw InputError(where + ": no such file (looked for " + list +
+                               "; a relative name is taken against the "
+                               "folder of the including file, then the "
+                               "working directory)");
+            }
+          const std::string canonical =
+            std::filesystem::weakly_canonical(found, ec).string();
+          for (const auto &c : chain)
+            if (c == canonical)
+              {
+                // Named relative to the working directory where they are
+                // below it.
+                auto shown = [](const std::string &f) {
+                  std::error_code e;
+                  const auto      r =
+                    std::filesystem::relative(f,
+                                              std::filesystem::current_path(),
+                                              e);
+                  return e || r.empty() || r.string().rfind("..", 0) == 0 ?
+                           f :
+                           r.string();
+                };
+                std::string cycle;
+                for (const auto &d : chain)
+                  cycle += shown(d) + " -> ";
+                throw InputError(where + ": the file includes itself (" +
+                                 cycle + shown(canonical) + ")");
+              }
+          if (chain.size() >= max_depth)
+            throw InputError(where + ": more than " +
+                             std::to_string(max_depth) +
+                             " levels of include files");
+          if (std::filesystem::file_size(found, ec) > (16u << 20))
+            throw InputError(where + ": " + found.string() +
+                             " is larger than 16 MB: not a scene file");
+          std::ifstream     f(found);
+          std::stringstream buffer;
+          buffer << f.rdbuf();
+          if (!f)
+            throw InputError(where + ": cannot read " + found.string());
+          chain.push_back(canonical);
+          out << expand(buffer.str(),
+                        found.parent_path(),
+                        found.lexically_normal().string(),
+                        chain);
+          chain.pop_back();
+        }
+      return out.str();
+    }
+  } // namespace
+
+  std::string
+  expand_includes(const std::string &text,
+                  const std::string &folder,
+                  const std::string &name)
+  {
+    std::vector<std::string> chain;
+    std::error_code          ec;
+    // The top file itself, if it is one, starts the chain.
+    const std::filesystem::path top(name);
+    if (std::filesystem::is_regular_file(top, ec))
+      chain.push_back(std::filesystem::weakly_canonical(top, ec).string());
+    (void)name;
+    return expand(text, folder.empty() ? "." : folder, "", chain);
+  }
+} // namespace fdem
