@@ -45,9 +45,13 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(fdem PUBLIC -O3)
 endif()
 if(FDEM_SANITIZE)
-  target_compile_options(fdem PUBLIC -fsanitize=address,undefined
-                                     -fno-omit-frame-pointer)
-  target_link_options(fdem PUBLIC -fsanitize=address,undefined)
+  # float-cast-overflow is not part of "undefined" in GCC: a double out of
+  # the range of the integer it is cast to (an infinite coordinate binned
+  # in the contact search) is undefined behaviour we want reported.
+  target_compile_options(fdem PUBLIC
+    -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer)
+  target_link_options(fdem PUBLIC
+    -fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 add_executable(fdem_exe ${CMAKE_SOURCE_DIR}/source/main.cc)

@@ -26,14 +26,16 @@ libs=$(tr ' ' '\n' < build/CMakeFiles/fdem.dir/link.txt |
 # Only the parser is instrumented (coverage, ASan, UBSan); deal.II's
 # ParameterHandler is used from the installed library.
 flags="-std=c++17 -O1 -g -fno-omit-frame-pointer -DBOOST_NO_AUTO_PTR -DNDEBUG"
-san="address,undefined"
+san="address,undefined,float-cast-overflow"
 for f in source/scene/parameters.cc source/scene/contact_parameters.cc \
+  source/scene/scene_includes.cc source/scene/plausibility.cc \
   fuzz/parameters_fuzzer.cc; do
   clang++ -c $flags -fsanitize=fuzzer-no-link,$san $includes -Iinclude "$f" \
     -o "build-fuzz/$(basename "$f" .cc).o"
 done
 clang++ -fsanitize=fuzzer,$san build-fuzz/parameters.o \
-  build-fuzz/contact_parameters.o build-fuzz/parameters_fuzzer.o \
+  build-fuzz/contact_parameters.o build-fuzz/scene_includes.o \
+  build-fuzz/plausibility.o build-fuzz/parameters_fuzzer.o \
   -o build-fuzz/parameters_fuzzer $libs
 cd build-fuzz
 ./parameters_fuzzer -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds fdem and its tests with AddressSanitizer and UndefinedBehaviorSanitizer
+# Builds fdem and its tests with AddressSanitizer, UndefinedBehaviorSanitizer
+# and -fsanitize=float-cast-overflow (not part of "undefined" in GCC)
 # (CMake option FDEM_SANITIZE, Debug build against deal.II's debug library
 # libdeal.ii.g.so) in build-asan/, and runs the test suite there. A separate,
 # CI-able job; the default build and CI stay Release.
