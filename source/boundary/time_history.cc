@@ -265,6 +265,22 @@ namespace fdem
 
 
 
+  namespace
+  {
+    // A record's samples go into an index and an interpolation: a NaN or
+    // Inf among them (a "nan" in a CSV file, an expression divided by
+    // zero before it is integrated) is refused where it is read.
+    void
+    check_finite(const std::vector<double> &v, const std::string &what)
+    {
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i]))
+          throw std::runtime_error(
+            "time history samples: " + what + " " + std::to_string(i + 1) +
+            " of " + std::to_string(v.size()) + " is not a finite number");
+    }
+  } // namespace
+
   TimeHistory
   TimeHistory::from_samples(const double        t0,
                             const double        dt,
@@ -275,6 +291,10 @@ namespace fdem
                                number(dt) + " must be positive");
     if (values.empty())
       throw std::runtime_error("time history samples: no values given");
+    check_finite(values, "value");
+    if (!std::isfinite(t0) || !std::isfinite(t0 + dt * values.size()))
+      throw std::runtime_error("time history samples: the start time " +
+                               number(t0) + " s is not finite");
     TimeHistory history;
     history.t0     = t0;
     history.dt     = dt;
@@ -294,6 +314,8 @@ namespace fdem
         " times but " + std::to_string(values.size()) + " values");
     if (times.empty())
       throw std::runtime_error("time history samples: no values given");
+    check_finite(times, "time");
+    check_finite(values, "value");
     for (std::size_t i = 1; i < times.size(); ++i)
       if (!(times[i] > times[i - 1]))
         throw std::runtime_error(

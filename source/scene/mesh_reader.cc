@@ -170,7 +170,8 @@ namespace fdem
   } // namespace
 
   SceneMesh
-  SceneMesh::read(const std::string &file, const unsigned long max_elements)
+  SceneMesh::read_in_this_process(const std::string  &file,
+                                  const unsigned long max_elements)
   {
     if (!std::ifstream(file))
       throw InputError(file + ": cannot open the mesh file (entry "
@@ -268,7 +269,17 @@ namespace fdem
     std::map<std::size_t, unsigned int> index_of_tag;
     for (std::size_t i = 0; i < node_tags.size(); ++i)
       if (index_of_tag.emplace(node_tags[i], mesh.points.size()).second)
-        mesh.points.push_back({{coord[3 * i], coord[3 * i + 1]}});
+        {
+          // Coordinates go into bins and casts at set-up: they must be
+          // finite and of a plausible size.
+          const double x = coord[3 * i], y = coord[3 * i + 1];
+          if (!(std::abs(x) <= 1e9 && std::abs(y) <= 1e9))
+            throw InputError(file + ": node " + std::to_string(node_tags[i]) +
+                             " has the coordinates (" + std::to_string(x) +
+                             ", " + std::to_string(y) +
+                             "): expected finite numbers within 1e9 m");
+          mesh.points.push_back({{x, y}});
+        }
 
     gmsh::vectorpair groups;
     gmsh::model::getPhysicalGroups(groups, -1);
@@ -303,7 +314,17 @@ namespace fdem
                   {
                     std::vector<unsigned int> cell(nn);
                     for (unsigned int v = 0; v < nn; ++v)
-                      cell[v] = index_of_tag.at(enodes[t][nn * k + v]);
+                      {
+                        const auto it =
+                          index_of_tag.find(enodes[t][nn * k + v]);
+                        if (it == index_of_tag.end())
+                          throw InputError(
+                            file + ": element " + std::to_string(etags[t][k]) +
+                            " of '" + name + "' names node " +
+                            std::to_string(enodes[t][nn * k + v]) +
+                            ", which the file does not have");
+                        cell[v] = it->second;
+                      }
                     region.cells.push_back(cell);
                     region.element_tags.push_back(etags[t][k]);
                   }

@@ -101,6 +101,32 @@ main(int argc, char **argv)
   fdem_test::write_text("syntax.geo",
                         "Point(1) = {0, 0, 0, 0.5};\nPoint(2) = {1, 0, 0;\n");
   fdem_test::write_text("late.csv", "100, 0.1\n100.5, 0.2\n101, 0\n");
+  // Found by fuzz/mesh_fuzzer.cc: 4 nodes announced, 5 given, an element
+  // line short of its nodes; Gmsh 4.8 segfaults on it.
+  fdem_test::write_text("crash.msh",
+                        "$MeshFormat\n"
+                        "2.2 0 8\n"
+                        "$EndMeshFormat\n"
+                        "$PhysicalNa\261es\n"
+                        "1\n"
+                        "2 1 \"rock\"\n"
+                        "$EndPhysicalNames\n"
+                        "$Nodes\n"
+                        "4\n"
+                        "1 0 0 0\n"
+                        "2 1 0 0\n"
+                        "3 1 1 0\n"
+                        "4 0 1 0\n"
+                        "5 0.500000005 0.499999995 0\n"
+                        "$EndNodes\n"
+                        "$Elements\n"
+                        "4\n"
+                        "1 2 2 1 1 1 2 5\n"
+                        "2 2 2 1 3 5\n"
+                        "3 2 2 1 1 1 5 3\n"
+                        "4 2 2 1 1 1 3 4\n"
+                        "$EndElements\n");
+  fdem_test::write_text("nan.csv", "0, 0\n0.01, nan\n0.02, 0\n");
 
   const std::string velocity_bc =
     "subsection Boundaries\n set Names = bottom\nend\n"
@@ -161,6 +187,21 @@ main(int argc, char **argv)
       if (what.find("mesh size") == 0)
         log.check_below("  refused within seconds [s]", seconds, 20);
     }
+
+  // A mesh file that crashes Gmsh is refused (Gmsh runs in a child
+  // process); so is a record with a NaN.
+  const std::string crash = error_of(scene("crash.msh"));
+  std::printf("%s\n", crash.c_str());
+  log.check_true("a .msh file that crashes Gmsh: refused, naming it",
+                 crash.find("./crash.msh: Gmsh crashed reading it") !=
+                   std::string::npos);
+  log.line(
+    "a record with a NaN:\n  " +
+    error_of(scene("rect.geo",
+                   good_body + velocity_bc +
+                     "subsection Seismic source\n set Points = 1.5, 1\n"
+                     " subsection Ground motion x\n  set Type = CSV\n"
+                     "  set File = nan.csv\n end\nend\n")));
 
   // Includes: a scene that includes itself is refused; a relative include
   // is found beside the file that includes it.

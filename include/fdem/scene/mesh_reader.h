@@ -28,8 +28,14 @@ namespace fdem
     // Reads a .msh file, or a .geo file meshed in 2D, through the Gmsh API.
     // Throws InputError naming the file when it cannot be read or has no
     // named physical groups.
+    // Gmsh runs in a child process (source/scene/mesh_process.cc): a
+    // file that crashes it, or exhausts the memory, is refused.
     static SceneMesh
     read(const std::string &file, unsigned long max_elements = 2000000);
+    // The same in this process (what the child runs).
+    static SceneMesh
+    read_in_this_process(const std::string &file,
+                         unsigned long      max_elements = 2000000);
 
     const Region *
     find_surface(const std::string &name) const;
