@@ -41,7 +41,9 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 for t in $targets; do
   case $t in
     parameters) sources="$parser" max_len=4096 ;;
-    mesh) sources="source/scene/mesh_reader.cc" max_len=8192 ;;
+    mesh)
+      sources="source/scene/mesh_reader.cc source/scene/mesh_process.cc"
+      max_len=8192 ;;
     record) sources="source/boundary/time_history.cc" max_len=8192 ;;
     checkpoint) sources="source/io/checkpoint.cc $parser" max_len=131072 ;;
     *) echo "run_fuzzer.sh: unknown target $t" >&2; exit 1 ;;
