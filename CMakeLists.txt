@@ -29,6 +29,11 @@ file(GLOB_RECURSE FDEM_SOURCES CONFIGURE_DEPENDS
 add_library(fdem SHARED ${FDEM_SOURCES})
 target_include_directories(fdem PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(fdem)
+# Eigen (Debian's libeigen3-dev) for the small dense algebra of the studies
+# (fragility fit); only .cc files include it (deal.II's macro uses the
+# plain signature of target_link_libraries, so this one must too).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(fdem Eigen3::Eigen)
 if(FDEM_NATIVE)
   target_compile_options(fdem PUBLIC -march=native)
 endif()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what fdem needs on Debian 12 (as root), only the packages still missing.
 set -euo pipefail
-pkgs=(build-essential cmake ccache libdeal.ii-dev gmsh numdiff perl
+pkgs=(build-essential cmake ccache libdeal.ii-dev libeigen3-dev gmsh numdiff perl
       python3 python3-matplotlib python3-vtk9)
 missing=()
 for p in "${pkgs[@]}"; do
