@@ -173,8 +173,8 @@ namespace fdem
       return result;
 
     const IndexSet                all = complete_index_set(n);
-    TrilinosWrappers::MPI::Vector rhs(all, MPI_COMM_WORLD),
-      sol(all, MPI_COMM_WORLD);
+    TrilinosWrappers::MPI::Vector rhs(all, MPI_COMM_SELF),
+      sol(all, MPI_COMM_SELF);
     Vector<double> r(n);
     std::fill(s.vx.begin(), s.vx.end(), 0.);
     std::fill(s.vy.begin(), s.vy.end(), 0.);
