@@ -15,11 +15,16 @@
 //   fdem --method M scene.prm   M = fdem (the default) or a classical method
 //                               of the scene's planar slide: lem,
 //                               pseudo-static, newmark
+//   fdem --study study.prm      run a seismic design study (records x
+//                               levels x sweeps x realizations), on the
+//                               ranks of mpirun if started by it
+//                               (doc/studies.md)
 #include <fdem/analysis/planar_block.h>
 #include <fdem/core/simulation.h>
 #include <fdem/io/checkpoint.h>
 #include <fdem/scene/classical_methods.h>
 #include <fdem/scene/parameters.h>
+#include <fdem/study/study.h>
 
 #include <csignal>
 #include <cstdlib>
@@ -37,6 +42,8 @@ namespace
                  "[--method fdem|lem|pseudo-static|newmark] scene.prm\n"
                  "       fdem [--threads N] --restart checkpoint.h5 "
                  "[scene.prm]\n"
+                 "       [mpirun -np N] fdem [--threads N] --study "
+                 "study.prm\n"
                  "       fdem --print-parameters | --describe-parameters\n";
   }
 
@@ -108,7 +115,7 @@ main(int argc, char **argv)
   unsigned int threads = 1;
   if (const char *env = std::getenv("FDEM_THREADS"))
     threads = std::max(1, std::atoi(env));
-  std::string scene, method = "fdem", restart;
+  std::string scene, method = "fdem", restart, study;
   bool        print = false, describe = false, overwrite = false;
   for (int i = 1; i < argc; ++i)
     {
@@ -125,6 +132,8 @@ main(int argc, char **argv)
         method = argv[++i];
       else if (a == "--restart" && i + 1 < argc)
         restart = argv[++i];
+      else if (a == "--study" && i + 1 < argc)
+        study = argv[++i];
       else if (a == "--help" || a == "-h")
         {
           usage();
@@ -145,6 +154,8 @@ main(int argc, char **argv)
       fdem::Parameters::print_all(std::cout, describe);
       return 0;
     }
+  if (!study.empty())
+    return fdem::study::run_study(study, std::cout);
   if (scene.empty() && restart.empty())
     {
       usage();
