@@ -100,15 +100,17 @@ namespace fdem::analysis
         lx[i] = std::log(intensities[i]);
       }
     Fragility f;
-    // Separation: a finite maximum needs some survival at or above some
-    // failure's intensity.
+    // Separation: a finite maximum needs some survival at a larger
+    // intensity than some failure. Without one, the likelihood grows
+    // towards a step (beta -> 0): every failure above every survival, or
+    // they meet only at one intensity (quasi-complete separation).
     double max_survived = -HUGE_VAL, min_failed = HUGE_VAL;
     for (std::size_t i = 0; i < lx.size(); ++i)
       if (failed[i])
         min_failed = std::min(min_failed, lx[i]);
       else
         max_survived = std::max(max_survived, lx[i]);
-    if (!(max_survived >= min_failed))
+    if (!(max_survived > min_failed))
       return f;
 
     const auto log_likelihood = [&](const Eigen::Vector2d &p) {

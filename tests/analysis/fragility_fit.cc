@@ -99,5 +99,9 @@ main()
     fdem::analysis::fit_fragility({0.1, 0.2, 0.3, 0.4},
                                   {false, false, true, true});
   log.check_true("separated outcomes: no fit", !separated.converged);
+  const auto tied = fdem::analysis::fit_fragility({0.1, 0.1, 0.2, 0.4},
+                                                  {false, true, true, true});
+  log.check_true("outcomes that meet at one intensity only: no fit",
+                 !tied.converged);
   return 0;
 }

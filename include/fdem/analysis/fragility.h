@@ -22,9 +22,10 @@ namespace fdem::analysis
     // the maximum): the asymptotic spread of the estimates.
     double log_median_standard_error = 0.;
     double dispersion_standard_error = 0.;
-    // False if the fit has no finite maximum: all outcomes equal, or
-    // every failure at a larger intensity than every survival (separated
-    // data; Baker 2015, sec. 5). median and dispersion are then 0.
+    // False if the fit has no finite maximum: all outcomes equal, or no
+    // survival at a larger intensity than some failure (separated data,
+    // the likelihood grows towards a step; Baker 2015). median and
+    // dispersion are then 0.
     bool converged = false;
 
     // Phi(ln(x / median) / dispersion).
