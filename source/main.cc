@@ -14,7 +14,11 @@
 // after writing a checkpoint (see doc/robustness.md).
 //   fdem --method M scene.prm   M = fdem (the default) or a classical method
 //                               of the scene's planar slide: lem,
-//                               pseudo-static, newmark
+//                               pseudo-static, newmark; or
+//                               strength-reduction (factor of safety by
+//                               bisection on the joints' strength;
+//                               --srm low,high[,tolerance[,slip]] sets
+//                               the bracket and the failure slip)
 //   fdem --study study.prm      run a seismic design study (records x
 //                               levels x sweeps x realizations), on the
 //                               ranks of mpirun if started by it
@@ -24,9 +28,11 @@
 #include <fdem/io/checkpoint.h>
 #include <fdem/scene/classical_methods.h>
 #include <fdem/scene/parameters.h>
+#include <fdem/study/strength_reduction.h>
 #include <fdem/study/study.h>
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -39,7 +45,8 @@ namespace
   usage()
   {
     std::cerr << "usage: fdem [--threads N] [--overwrite] "
-                 "[--method fdem|lem|pseudo-static|newmark] scene.prm\n"
+                 "[--method fdem|lem|pseudo-static|newmark|strength-reduction] "
+                 "scene.prm\n"
                  "       fdem [--threads N] --restart checkpoint.h5 "
                  "[scene.prm]\n"
                  "       [mpirun -np N] fdem [--threads N] --study "
@@ -115,8 +122,9 @@ main(int argc, char **argv)
   unsigned int threads = 1;
   if (const char *env = std::getenv("FDEM_THREADS"))
     threads = std::max(1, std::atoi(env));
-  std::string scene, method = "fdem", restart, study;
-  bool        print = false, describe = false, overwrite = false;
+  std::string                            scene, method = "fdem", restart, study;
+  fdem::study::StrengthReductionSettings srm;
+  bool print = false, describe = false, overwrite = false;
   for (int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
@@ -134,6 +142,16 @@ main(int argc, char **argv)
         restart = argv[++i];
       else if (a == "--study" && i + 1 < argc)
         study = argv[++i];
+      else if (a == "--srm" && i + 1 < argc)
+        {
+          // low,high[,tolerance[,slip limit]] of the strength reduction.
+          double v[4] = {srm.low, srm.high, srm.tolerance, srm.slip_limit};
+          std::sscanf(argv[++i], "%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3]);
+          srm.low        = v[0];
+          srm.high       = v[1];
+          srm.tolerance  = v[2];
+          srm.slip_limit = v[3];
+        }
       else if (a == "--help" || a == "-h")
         {
           usage();
@@ -184,6 +202,11 @@ main(int argc, char **argv)
           return finish(sim, prm);
         }
       auto prm = fdem::Parameters::from_file(scene);
+      if (method == "strength-reduction")
+        {
+          fdem::study::strength_reduction(prm, srm, std::cout);
+          return 0;
+        }
       if (method != "fdem")
         {
           const fdem::ClassicalMethods classical(prm);

@@ -10,8 +10,9 @@
 
 namespace fdem_test
 {
+  // extra is appended to the scene (entries set again override).
   inline void
-  write_small_slide(const double end_time)
+  write_small_slide(const double end_time, const std::string &extra = "")
   {
     write_text("small.geo",
                "h = 1.0; hs = 0.5;\n"
@@ -79,7 +80,8 @@ namespace fdem_test
                  "subsection Output\n"
                  "  set VTU interval = 0.1\n"
                  "  set CSV interval = 0.01\n"
-                 "end\n");
+                 "end\n" +
+                 extra);
   }
 } // namespace fdem_test
 

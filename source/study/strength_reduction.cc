@@ -1,0 +1,139 @@
+#include <fdem/core/simulation.h>
+#include <fdem/study/strength_reduction.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+
+namespace fdem::study
+{
+  namespace
+  {
+    double
+    reduced_angle(const double degrees, const double factor)
+    {
+      return std::atan(std::tan(degrees * M_PI / 180) / factor) * 180 / M_PI;
+    }
+  } // namespace
+
+  Parameters
+  reduced_strength(const Parameters &prm,
+                   const double      factor,
+                   const bool        interfaces)
+  {
+    Parameters p = prm;
+    for (auto &j : p.contact.joints)
+      {
+        j.peak_friction_angle = reduced_angle(j.peak_friction_angle, factor);
+        j.residual_friction_angle =
+          reduced_angle(j.residual_friction_angle, factor);
+        j.cohesion /= factor;
+        j.tensile_strength /= factor;
+      }
+    if (interfaces)
+      for (auto &b : p.bodies)
+        {
+          b.fracture.cohesion /= factor;
+          b.fracture.tensile_strength /= factor;
+          b.fracture.friction_angle =
+            reduced_angle(b.fracture.friction_angle, factor);
+        }
+    // Static: gravity alone.
+    for (auto &b : p.boundaries)
+      for (auto &g : b.ground_motion)
+        g.given = false;
+    for (auto &g : p.seismic_source.ground_motion)
+      g.given = false;
+    return p;
+  }
+
+  StrengthReductionResult
+  strength_reduction(const Parameters                &prm,
+                     const StrengthReductionSettings &settings,
+                     std::ostream                    &out)
+  {
+    if (prm.contact.joints.empty() && !settings.interfaces)
+      throw InputError(prm.file + ": strength reduction needs joints (or "
+                                  "reduced cohesive interfaces)");
+    const std::string dir =
+      prm.scene.output_directory + "/" + prm.scene.name + "_srm";
+    StrengthReductionResult result;
+    const auto              trial = [&](const double F) {
+      StrengthReductionTrial t;
+      t.factor     = F;
+      Parameters p = reduced_strength(prm, F, settings.interfaces);
+      char       name[32];
+      std::snprintf(name, sizeof(name), "F%.6f", F);
+      p.scene.output_directory = dir;
+      p.scene.name             = name;
+      p.output.write_vtu       = false;
+      p.output.progress        = false;
+      p.output.overwrite       = true;
+      try
+        {
+          Simulation sim(p);
+          sim.initialize();
+          sim.run();
+          for (const auto &[what, value] : sim.probes())
+            if (what.size() > 9 &&
+                what.compare(what.size() - 9, 9, " max slip") == 0)
+              t.slip = std::max(t.slip, value);
+          t.failed = t.slip > settings.slip_limit;
+        }
+      catch (const RunError &e)
+        {
+          t.failed = true;
+          t.note   = e.what();
+        }
+      out << "strength-reduction: F = " << F << ": largest joint slip "
+          << t.slip << " m at t = " << p.time.end_time
+          << " s: " << (t.failed ? "fails" : "holds")
+          << (t.note.empty() ? "" : " (stopped: " + t.note + ")") << "\n"
+          << std::flush;
+      result.trials.push_back(t);
+      return t.failed;
+    };
+
+    double lo = settings.low, hi = settings.high;
+    if (trial(lo))
+      {
+        result.factor = result.low = result.high = lo;
+      }
+    else if (!trial(hi))
+      {
+        result.factor = result.low = result.high = hi;
+      }
+    else
+      {
+        while (hi - lo > settings.tolerance * lo)
+          {
+            const double mid       = 0.5 * (lo + hi);
+            (trial(mid) ? hi : lo) = mid;
+          }
+        result.bracketed = true;
+        result.low       = lo;
+        result.high      = hi;
+        result.factor    = 0.5 * (lo + hi);
+      }
+
+    std::ofstream csv(dir + "/strength_reduction.csv");
+    csv << "factor,failed,largest_joint_slip_m,note\n";
+    for (const auto &t : result.trials)
+      csv << t.factor << "," << (t.failed ? 1 : 0) << "," << t.slip << ",\""
+          << t.note << "\"\n";
+    if (result.bracketed)
+      out << "strength-reduction: factor of safety " << result.factor
+          << " (between " << result.low << " and " << result.high
+          << "; failure: largest joint slip above " << settings.slip_limit
+          << " m after " << prm.time.end_time << " s under gravity)\n";
+    else
+      out << "strength-reduction: not bracketed: the scene "
+          << (result.factor == settings.low ? "fails at F = " : "holds at F = ")
+          << result.factor << "\n";
+    out << "strength-reduction: trials in " << dir
+        << "/strength_reduction.csv\n";
+    return result;
+  }
+} // namespace fdem::study
