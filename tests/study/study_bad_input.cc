@@ -1,8 +1,9 @@
 // Bad input to a study, run serially: a missing record and a sweep over an
 // entry that does not exist stop the study before any run with a message
 // that names them; a member that blows up (a base velocity that divides by
-// zero after 0.05 s, which inverts an element) is reported in its row while the other member runs to
-// the end; a second run of the study skips both finished members.
+// zero after 0.05 s, which inverts an element) is reported in its row while the
+// other member runs to the end; a second run of the study skips both finished
+// members.
 
 #include <fdem/core/simulation.h>
 #include <fdem/study/study.h>
