@@ -31,7 +31,9 @@ namespace fdem
   // normalised overlap a_max of the dissipative impact law of Lisjak &
   // Grasselli (2010): loading sigma = p a, unloading sigma = A a^B,
   // A = p a_max^(1-B), applied as the factor (a / a_max)^(B-1) on the
-  // contact's normal force.
+  // contact's normal force. The restitution of the bodies' rebound and the
+  // tangential damping act in the fragments' rigid motion
+  // (RigidBodyContactDamping, fed the active contacts of each step).
   class PotentialContactForce : public ForceContributor
   {
   public:
@@ -255,8 +257,8 @@ namespace fdem
     {
       History h;
       double  slip = 0;
-      // Relative tangential and normal velocity at the contact with the
-      // old half-step velocities: the work of the contact's forces over
+      // Relative tangential velocity at the contact with the old
+      // half-step velocities: the work of the contact's forces over
       // the step uses the mean of the old and new half-step velocities,
       // (x(n+1) - x(n-1)) / (2 dt), which is what the central difference
       // scheme's kinetic energy takes (with the new ones alone the work
