@@ -195,13 +195,12 @@ main(int argc, char **argv)
   log.check_true("a .msh file that crashes Gmsh: refused, naming it",
                  crash.find("./crash.msh: Gmsh crashed reading it") !=
                    std::string::npos);
-  log.line(
-    "a record with a NaN:\n  " +
-    error_of(scene("rect.geo",
-                   good_body + velocity_bc +
-                     "subsection Seismic source\n set Points = 1.5, 1\n"
-                     " subsection Ground motion x\n  set Type = CSV\n"
-                     "  set File = nan.csv\n end\nend\n")));
+  log.line("a record with a NaN:\n  " +
+           error_of(scene("rect.geo",
+                          good_body + velocity_bc +
+                            "subsection Seismic source\n set Points = 1.5, 1\n"
+                            " subsection Ground motion x\n  set Type = CSV\n"
+                            "  set File = nan.csv\n end\nend\n")));
 
   // Includes: a scene that includes itself is refused; a relative include
   // is found beside the file that includes it.
