@@ -105,22 +105,13 @@ namespace fdem
     // predict the rigid motion at the end of the step.
     fragments->accelerations(s, loaded, rigid);
 
-    // The pairs of the step: sums over their contacts.
-    struct Pair
-    {
-      std::uint64_t key;
-      double        N = 0, Nw = 0;
-      // Per side (c: 0, t: 1): the fragment, and sum N n, sum N r x n.
-      int    f[2]     = {-1, -1};
-      double Nn[2][2] = {{0, 0}, {0, 0}}, Nrn[2] = {0, 0};
-      double Kt = 0;
-      double e = 1, xi = 0;
-      double Ndw = 0; // sum N dw/dt, the predicted change of the rate
-    };
-    std::vector<Pair>                           pairs;
-    std::unordered_map<std::uint64_t, unsigned> pair_of;
-    std::vector<int>    contact_pair(contacts.size(), -1);
-    std::vector<double> wn(contacts.size()), wt(contacts.size());
+    // The pairs of the step (sums over their contacts), in buffers kept
+    // from step to step.
+    pairs.clear();
+    pair_of.clear();
+    contact_pair.assign(contacts.size(), -1);
+    wn.resize(contacts.size());
+    wt.resize(contacts.size());
     for (std::size_t k = 0; k < contacts.size(); ++k)
       {
         auto &c = contacts[k];
@@ -188,7 +179,8 @@ namespace fdem
     // relative normal velocity, < 0 approaching); in the rebound of a
     // cycle the brake J holds w at e times the cycle's largest approach
     // rate, and cancels at most the contact's own push N dt.
-    std::vector<double> brake(pairs.size(), 0.), dash_beta(pairs.size(), 0.);
+    brake.assign(pairs.size(), 0.);
+    dash_beta.assign(pairs.size(), 0.);
     // A pair keeps its cycle through short losses of contact (the surface
     // of a stiff body chatters within one impact); it is forgotten only
     // after a long separation, and a new approach starts a new cycle.
@@ -357,7 +349,7 @@ namespace fdem
     // momenta, so the rigid state is recomputed from the new arrays).
     if (!enabled())
       return;
-    std::vector<FreeFragments::Rigid> now = rigid;
+    now = rigid;
     fragments->rigid_states(s, loaded, now);
     double work[2] = {0, 0};
     for (std::size_t f = 0; f < rigid.size(); ++f)

@@ -120,7 +120,7 @@ namespace fdem
                 double       *v) const;
 
     const FreeFragments              *fragments = nullptr;
-    std::vector<FreeFragments::Rigid> rigid;
+    std::vector<FreeFragments::Rigid> rigid, now;
     std::vector<Load>                 loads;
     std::vector<char>                 loaded, impacting;
 
@@ -139,6 +139,25 @@ namespace fdem
     // Steps out of contact after which a pair's cycle is forgotten.
     static constexpr unsigned long           forget_after = 100000;
     std::unordered_map<std::uint64_t, Cycle> cycles;
+
+    // The pairs of a step: sums over their contacts.
+    struct Pair
+    {
+      std::uint64_t key;
+      double        N = 0, Nw = 0;
+      // Per side (0, 1 in the key's order): the fragment, sum N n and
+      // sum N r x n.
+      int    f[2]     = {-1, -1};
+      double Nn[2][2] = {{0, 0}, {0, 0}}, Nrn[2] = {0, 0};
+      double Kt = 0;
+      double e = 1, xi = 0;
+      double Ndw = 0; // sum N dw/dt, the predicted change of the rate
+    };
+    // Buffers of add_forces(), kept so that a step allocates nothing.
+    std::vector<Pair>                               pairs;
+    std::unordered_map<std::uint64_t, unsigned int> pair_of;
+    std::vector<int>                                contact_pair;
+    std::vector<double>                             wn, wt, brake, dash_beta;
 
     // The work of the step: dissipation estimates against supports.
     double last_dt = 0, step_support_work[2] = {0, 0};
