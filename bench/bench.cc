@@ -14,11 +14,11 @@
 //   FDEM_BENCH_THREADS=N: every window with N threads, each printed
 #include <deal.II/base/multithread_info.h>
 
-#include <fdem/core/parallel.h>
-#include <fdem/core/simulation.h>
+#include <fdem/base/parallel.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/fragments.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests/discrete/contact_scenes.h"
 

@@ -6,8 +6,8 @@
 // and step and per active contact pair and step, beside the whole step.
 // Single thread. Not part of the test suite:
 //   cmake --build build --target contact_bench && build/contact_bench [rows]
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests/discrete/contact_scenes.h"
 

@@ -5,7 +5,8 @@
 // exception, a crash, a sanitizer report or a hang is a finding. Seeded
 // with a real checkpoint by tools/run_fuzzer.sh (clang), not part of the
 // default build.
-#include <fdem/io/checkpoint.h>
+#include <fdem/base/checkpoint.h>
+#include <fdem/driver/simulation.h>
 #include <fdem/scene/parameters.h>
 
 #include <cstddef>

@@ -4,7 +4,7 @@
 // either reads or gives a std::runtime_error naming the file; any other
 // exception, a crash, a sanitizer report or a hang is a finding. Built and
 // run by tools/run_fuzzer.sh (clang), not part of the default build.
-#include <fdem/boundary/time_history.h>
+#include <fdem/scene/time_history.h>
 
 #include <cstddef>
 #include <cstdint>

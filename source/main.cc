@@ -25,11 +25,11 @@
 //                               levels x sweeps x realizations), on the
 //                               ranks of mpirun if started by it
 //                               (doc/studies.md)
+#include <fdem/analysis/classical_methods.h>
 #include <fdem/analysis/planar_block.h>
-#include <fdem/core/simulation.h>
-#include <fdem/io/checkpoint.h>
+#include <fdem/base/checkpoint.h>
+#include <fdem/driver/simulation.h>
 #include <fdem/io/output_folder.h>
-#include <fdem/scene/classical_methods.h>
 #include <fdem/scene/parameters.h>
 #include <fdem/study/strength_reduction.h>
 #include <fdem/study/study.h>

@@ -1,10 +1,10 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <fdem/base/checkpoint.h>
+#include <fdem/base/parallel.h>
 #include <fdem/boundary/absorbing_boundary.h>
-#include <fdem/core/parallel.h>
 #include <fdem/fe/body.h>
-#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <array>

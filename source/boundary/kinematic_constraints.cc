@@ -1,8 +1,8 @@
 #include <deal.II/base/function_parser.h>
 
+#include <fdem/base/checkpoint.h>
+#include <fdem/base/errors.h>
 #include <fdem/boundary/kinematic_constraints.h>
-#include <fdem/io/checkpoint.h>
-#include <fdem/scene/parameters.h>
 
 #include <algorithm>
 #include <cmath>

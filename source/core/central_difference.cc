@@ -1,6 +1,6 @@
+#include <fdem/base/parallel.h>
 #include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/core/central_difference.h>
-#include <fdem/core/parallel.h>
 
 #include <algorithm>
 #include <atomic>

@@ -1,9 +1,9 @@
 #include <deal.II/base/quadrature_lib.h>
 
-#include <fdem/core/parallel.h>
+#include <fdem/base/checkpoint.h>
+#include <fdem/base/parallel.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/fe/body.h>
-#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <cmath>

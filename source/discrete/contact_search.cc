@@ -1,8 +1,8 @@
-#include <fdem/core/errors.h>
-#include <fdem/core/parallel.h>
+#include <fdem/base/checkpoint.h>
+#include <fdem/base/errors.h>
+#include <fdem/base/parallel.h>
 #include <fdem/discrete/contact_search.h>
 #include <fdem/fe/body.h>
-#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <cmath>

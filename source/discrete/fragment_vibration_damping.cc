@@ -1,5 +1,5 @@
+#include <fdem/base/checkpoint.h>
 #include <fdem/discrete/fragment_vibration_damping.h>
-#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
-#include <fdem/core/parallel.h>
+#include <fdem/base/checkpoint.h>
+#include <fdem/base/parallel.h>
 #include <fdem/discrete/potential_contact_force.h>
-#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <chrono>

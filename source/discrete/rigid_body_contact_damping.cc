@@ -1,5 +1,5 @@
+#include <fdem/base/checkpoint.h>
 #include <fdem/discrete/rigid_body_contact_damping.h>
-#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <cmath>

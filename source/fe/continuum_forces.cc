@@ -1,9 +1,9 @@
 #include <deal.II/fe/fe_values.h>
 
-#include <fdem/core/parallel.h>
+#include <fdem/base/checkpoint.h>
+#include <fdem/base/parallel.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
-#include <fdem/io/checkpoint.h>
 
 #include <algorithm>
 #include <cmath>

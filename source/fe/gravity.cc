@@ -1,4 +1,4 @@
-#include <fdem/core/parallel.h>
+#include <fdem/base/parallel.h>
 #include <fdem/fe/gravity.h>
 
 namespace fdem

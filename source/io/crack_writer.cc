@@ -1,9 +1,9 @@
 #include <deal.II/base/data_out_base.h>
 
+#include <fdem/base/errors.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/io/crack_writer.h>
 #include <fdem/io/snapshot_writer.h>
-#include <fdem/scene/parameters.h>
 
 #include <algorithm>
 #include <cstdio>

@@ -1,5 +1,5 @@
+#include <fdem/base/errors.h>
 #include <fdem/io/energy_log.h>
-#include <fdem/scene/parameters.h>
 
 #include <cstdio>
 

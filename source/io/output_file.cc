@@ -1,4 +1,4 @@
-#include <fdem/core/errors.h>
+#include <fdem/base/errors.h>
 #include <fdem/io/output_file.h>
 
 #include <cerrno>

@@ -1,5 +1,5 @@
+#include <fdem/base/errors.h>
 #include <fdem/io/output_folder.h>
-#include <fdem/scene/parameters.h>
 
 #include <cerrno>
 #include <cstring>

@@ -1,13 +1,12 @@
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/numerics/data_out.h>
 
-#include <fdem/core/errors.h>
+#include <fdem/base/errors.h>
 #include <fdem/discrete/fragments.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
 #include <fdem/io/output_file.h>
 #include <fdem/io/snapshot_writer.h>
-#include <fdem/scene/parameters.h>
 
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
+#include <fdem/base/errors.h>
 #include <fdem/scene/mesh_reader.h>
-#include <fdem/scene/parameters.h>
 
 #include <cerrno>
 #include <csignal>

@@ -1,4 +1,4 @@
-#include <fdem/scene/parameters.h>
+#include <fdem/base/errors.h>
 #include <fdem/scene/scene_includes.h>
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 #include <fdem/study/strength_reduction.h>
 
 #include <algorithm>

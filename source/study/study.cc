@@ -1,9 +1,9 @@
+#include <fdem/analysis/classical_methods.h>
 #include <fdem/analysis/fragility.h>
 #include <fdem/analysis/newmark.h>
-#include <fdem/core/simulation.h>
+#include <fdem/base/checkpoint.h>
 #include <fdem/discrete/fragments.h>
-#include <fdem/io/checkpoint.h>
-#include <fdem/scene/classical_methods.h>
+#include <fdem/driver/simulation.h>
 #include <fdem/study/study.h>
 
 #include <deal.II/base/parameter_handler.h>

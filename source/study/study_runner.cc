@@ -1,5 +1,5 @@
 // `fdem --study`: the members of a study handed out to the MPI ranks.
-#include <fdem/io/checkpoint.h>
+#include <fdem/base/checkpoint.h>
 #include <fdem/study/study.h>
 
 #include <mpi.h>

@@ -6,7 +6,7 @@
 // Kuhlemeyer (1969) give a few per cent of reflected energy at most.
 // The energy left in the model once the pulse has passed the lowest point
 // of the base is the reflected energy, checked below 5 % of the incident.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "plane_wave.h"

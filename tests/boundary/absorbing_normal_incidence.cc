@@ -6,7 +6,7 @@
 // is reflected (theory: 0); the energy left in the strip once the pulse has
 // passed the base is the reflected energy, checked below 1 % of the
 // incident. The energy absorbed by the dashpots must account for the rest.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "plane_wave.h"

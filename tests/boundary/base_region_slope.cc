@@ -11,7 +11,7 @@
 // largest vertical displacement of a base node over 5 s below 1 mm, and the
 // mean drift against W 5 s / C (5 %); without the base region (f = 1, the
 // base with its weight) the whole model sinks, against the same formula.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -11,7 +11,7 @@
 // balance (absorbed energy and incident work included). The surface
 // velocity and the analytic one go to column_surface_velocity.csv
 // (tools/plot_column_surface_velocity.py makes the chart).
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "plane_wave.h"

@@ -6,7 +6,7 @@
 // Expressions, CSV records, the velocity spec and the error messages of bad
 // files are checked too.
 
-#include <fdem/boundary/time_history.h>
+#include <fdem/scene/time_history.h>
 
 #include <cmath>
 #include <fstream>

@@ -4,7 +4,7 @@
 #ifndef fdem_tests_boundary_plane_wave_h
 #define fdem_tests_boundary_plane_wave_h
 
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include <cmath>
 #include <string>

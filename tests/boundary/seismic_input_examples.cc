@@ -7,7 +7,7 @@
 // comes back to round-off once the model is at rest, see
 // compliant_base_column), hence the 1 %. This is a check that the examples
 // keep working, not a physics reference.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -6,8 +6,8 @@
 // be the history at the half step to round-off, for every step; a probe at
 // the same point reports it in probes.csv. Then the same for a line of
 // nodes (the base moving with a CSV velocity record, a rigid base motion).
-#include <fdem/boundary/time_history.h>
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
+#include <fdem/scene/time_history.h>
 
 #include "../tests.h"
 

@@ -12,7 +12,7 @@
 //    v_in sin(2 pi f t) entering through the bottom gives 2 v_in at the
 //    free top surface while the column stays at rest vertically (sides
 //    held vertically there, a one-dimensional column).
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -4,7 +4,7 @@
 // cause. The executable exits with code 3 and keeps the output written
 // before the check: complete CSV rows and a PVD that lists only snapshots
 // of states that passed it.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../discrete/contact_scenes.h"
 #include "../tests.h"

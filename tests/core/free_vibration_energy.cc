@@ -3,7 +3,7 @@
 // (kinetic + elastic, with the leap-frog product form of the kinetic energy)
 // drifts by less than 0.1 %. For elastic triangles, quadrilaterals and the
 // fracturable (penalty-bonded) body.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

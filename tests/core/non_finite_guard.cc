@@ -5,7 +5,7 @@
 // infinite coordinates that was undefined behaviour and a segfault). The
 // library stops with a RunError that names NaN or Inf, the node and its
 // body, in the first step after 1 ms; the executable exits with code 3.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../discrete/contact_scenes.h"
 #include "../tests.h"

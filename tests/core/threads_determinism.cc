@@ -7,8 +7,8 @@
 // quadrilaterals under gravity (shared nodes: the buffered scatter).
 #include <deal.II/base/multithread_info.h>
 
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

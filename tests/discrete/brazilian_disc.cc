@@ -14,9 +14,9 @@
 // platens keep moving after the split and crush the halves near the flats
 // (without contact the halves are not separated cleanly), so the fragments
 // are only counted.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/fragments.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

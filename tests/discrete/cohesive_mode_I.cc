@@ -5,8 +5,8 @@
 // interface between the rows carries the uniaxial stress; the peak of the
 // top reaction over the edge length must be f_t, and the energy dissipated
 // when the interface has broken G_f times its length.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -7,8 +7,8 @@
 // The peak shear traction (the force on the upper row over the edge
 // length) must be c + sigma_n tan(phi), and the energy dissipated until
 // the interface breaks G_II times its length.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

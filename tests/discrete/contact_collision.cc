@@ -8,8 +8,8 @@
 // altitudes h_a, h_b (elastic blocks overlap less: their own compliance is
 // in series), and above half of it (the contact is not stiffer than its
 // penalty).
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "contact_scenes.h"

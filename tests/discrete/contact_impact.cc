@@ -9,8 +9,8 @@
 // to 1, so that the law on the contact spring acts alone (tests/discrete/
 // contact_restitution checks the restitution coefficient at the defaults).
 // The energy balance (kinetic, contact, impact dissipation) closes.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "contact_scenes.h"

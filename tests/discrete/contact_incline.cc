@@ -7,8 +7,8 @@
 // Both at the scene defaults (no viscosity: the contact's restitution and
 // damping and the block's vibration damping keep Coulomb friction on the
 // stiff penalty from exciting a flutter, doc/contact.md).
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "contact_scenes.h"

@@ -6,8 +6,8 @@
 // of 1 to 5 Hz with yield/peak ratios 0.1 to 0.8, and a stretch of the El
 // Centro 1940 record (NS), each followed by 2 s at rest, in which the block
 // must not creep. The energy balance closes.
-#include <fdem/boundary/time_history.h>
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
+#include <fdem/scene/time_history.h>
 
 #include "../tests.h"
 #include "contact_scenes.h"

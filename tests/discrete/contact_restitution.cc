@@ -7,8 +7,8 @@
 // throughout the impact loses mu (1 + e) v_n of its tangential velocity.
 // The energy balance (kinetic, elastic, contact, impact and friction
 // dissipation) closes.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "contact_scenes.h"

@@ -4,8 +4,8 @@
 // than 1e-3 m/s. For scale, the static overlap of the bottom contact is
 // about 1e-6 m (31 kPa on the stiffness 3 p (1/h_block + 1/h_wall) of the
 // potential), and a block dropped from that overlap would reach 5e-3 m/s.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "contact_scenes.h"

@@ -6,10 +6,10 @@
 // the largest overlap area between triangles of different fragments must
 // stay below the rigid-body penalty estimate d H, with
 // d = v_rel sqrt(m_r / k), k = 3 p (2 / h) H (see contact_collision.cc).
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/fragments.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "contact_scenes.h"

@@ -10,9 +10,9 @@
 // friction between stiff penalty contacts excites a flutter of the elastic
 // blocks that makes the normal force oscillate (see doc/contact.md); a
 // quasi-static shear test is run damped, as in the laboratory.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/joint_shear_law.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 #include "contact_scenes.h"

@@ -5,8 +5,8 @@
 // moves less than 1 mm in 0.2 s and every bond is intact); with
 // f_t = rho g H / 2 the bonds break and it falls freely (g t^2 / 2 within
 // 5 % after 0.2 s). The energy balance closes in both cases.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -7,9 +7,9 @@
 // and the energy balance (kinetic + stored + dissipated - boundary work)
 // closes within 1 % of the work done by the boundary, through the
 // fracture, at the end of the run.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/fragments.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

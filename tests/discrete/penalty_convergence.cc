@@ -9,7 +9,7 @@
 // imposed velocity at X = 1 m and X = 3 m, for bond penalty factors 10,
 // 100 and 1000; the error must shrink as the penalty grows and be below
 // 1 % at the stiffest.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

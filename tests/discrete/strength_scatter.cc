@@ -5,8 +5,8 @@
 // sqrt(Gamma(1 + 2/m) / Gamma(1 + 1/m)^2 - 1) within 10 %; for a normal
 // scatter of 0.2 the same within 1 % and 10 %; c follows f_t; the same seed
 // gives the same field, another seed another one.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

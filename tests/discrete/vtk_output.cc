@@ -6,9 +6,9 @@
 // solution PVTU (a fragment field with two fragments); its verdicts are the
 // output. Also checks that fragments.csv and the crack columns of
 // energy.csv are written.
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/fragments.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

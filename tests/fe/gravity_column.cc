@@ -3,7 +3,7 @@
 // sigma_xx = nu/(1-nu) sigma_yy. Checked from the static solve and from
 // dynamic relaxation, and the dynamic run started from the static state
 // stays at rest.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -5,7 +5,7 @@
 // elastic triangles, elastic quadrilaterals and the fracturable
 // (penalty-bonded, element-wise nodes) body, which must match the
 // elastic one within 2 %.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

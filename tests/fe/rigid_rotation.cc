@@ -2,7 +2,7 @@
 // 360 degrees has zero stress to round-off, and a pre-stretched body rotated
 // rigidly has its stress rotated with it (sigma' = R sigma R^T), for
 // elastic triangles, elastic quadrilaterals and fracturable triangles.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

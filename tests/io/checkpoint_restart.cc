@@ -13,10 +13,10 @@
 // (which itself writes a checkpoint every few milliseconds of wall time, to
 // show that writing them changes nothing), byte for byte; a changed mesh is
 // refused with exit code 1.
-#include <fdem/core/simulation.h>
+#include <fdem/base/checkpoint.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/potential_contact_force.h>
-#include <fdem/io/checkpoint.h>
+#include <fdem/driver/simulation.h>
 
 #include "../discrete/contact_scenes.h"
 #include "../tests.h"

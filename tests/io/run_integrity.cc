@@ -18,7 +18,8 @@
 //   and SIGINT followed by SIGTERM stops it too.
 // - A full disk (a series on /dev/full): exit 5 with the file and the
 //   cause named, and the other series end with complete rows.
-#include <fdem/io/checkpoint.h>
+#include <fdem/base/checkpoint.h>
+#include <fdem/driver/simulation.h>
 
 #include "../discrete/contact_scenes.h"
 #include "../tests.h"

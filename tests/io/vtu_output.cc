@@ -2,7 +2,7 @@
 // touching) writes VTU/PVTU/PVD that VTK's own reader (the one ParaView
 // uses) opens, with every field and all cells of both bodies, and an energy
 // CSV whose header names the balance terms.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

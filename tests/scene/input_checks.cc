@@ -2,7 +2,7 @@
 // broken scenes stop before any work with a message that names the file,
 // the entry (or element) and what was expected; the executable exits with a
 // non-zero code and leaves no output folder.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -6,7 +6,7 @@
 // (slip over 1 s above 5 cm; a rigid block would slide 0.09 m). The block
 // area of the mesh matches the limit-equilibrium block within 1 %.
 #include <fdem/analysis/planar_block.h>
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -19,9 +19,9 @@
 // stiff-impact transient of doc/contact.md reaches 3.3 %; bound 5 %). (Longer,
 // the pile against the wall breaks up and the balance error grows past 2 %:
 // doc/rockfall.md.)
-#include <fdem/core/simulation.h>
 #include <fdem/discrete/fragments.h>
 #include <fdem/discrete/potential_contact_force.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

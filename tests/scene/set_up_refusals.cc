@@ -8,7 +8,7 @@
 // to the limit that a refusal prints is accepted; an include file is found
 // beside the file that includes it; a record that starts after the end
 // time is warned about.
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 
 #include "../tests.h"
 

@@ -4,7 +4,7 @@
 // on the reduced joint strength (1 s under gravity per trial after the
 // relaxed initial state; failure: slip above 1 cm) must find it within 2 %.
 
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 #include <fdem/study/strength_reduction.h>
 
 #include <cmath>

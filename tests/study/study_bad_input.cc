@@ -5,7 +5,7 @@
 // other member runs to the end; a second run of the study skips both finished
 // members.
 
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 #include <fdem/study/study.h>
 
 #include <filesystem>

@@ -7,7 +7,7 @@
 // VTU, PVTU and PVD files. A study of 1 member on the 2 ranks leaves one
 // rank without work and ends normally.
 
-#include <fdem/core/simulation.h>
+#include <fdem/driver/simulation.h>
 #include <fdem/study/study.h>
 
 #include <mpi.h>

@@ -6,7 +6,7 @@
 #ifndef fdem_analysis_intensity_measures_h
 #define fdem_analysis_intensity_measures_h
 
-#include <fdem/boundary/time_history.h>
+#include <fdem/scene/time_history.h>
 
 #include <vector>
 

@@ -1,9 +1,9 @@
 #ifndef fdem_boundary_absorbing_boundary_h
 #define fdem_boundary_absorbing_boundary_h
 
-#include <fdem/boundary/time_history.h>
-#include <fdem/core/force_contributor.h>
+#include <fdem/base/force_contributor.h>
 #include <fdem/scene/mesh_reader.h>
+#include <fdem/scene/time_history.h>
 
 #include <memory>
 #include <string>

@@ -1,8 +1,8 @@
 #ifndef fdem_boundary_kinematic_constraints_h
 #define fdem_boundary_kinematic_constraints_h
 
-#include <fdem/boundary/time_history.h>
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/nodal_state.h>
+#include <fdem/scene/time_history.h>
 
 #include <memory>
 #include <string>

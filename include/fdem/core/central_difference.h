@@ -1,7 +1,7 @@
 #ifndef fdem_core_central_difference_h
 #define fdem_core_central_difference_h
 
-#include <fdem/core/force_contributor.h>
+#include <fdem/base/force_contributor.h>
 
 #include <vector>
 

@@ -1,8 +1,8 @@
 #ifndef fdem_discrete_cohesive_interfaces_h
 #define fdem_discrete_cohesive_interfaces_h
 
-#include <fdem/core/force_contributor.h>
-#include <fdem/core/parallel.h>
+#include <fdem/base/force_contributor.h>
+#include <fdem/base/parallel.h>
 
 #include <string>
 #include <utility>

@@ -1,7 +1,7 @@
 #ifndef fdem_discrete_contact_search_h
 #define fdem_discrete_contact_search_h
 
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/nodal_state.h>
 
 #include <array>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #ifndef fdem_discrete_fragment_vibration_damping_h
 #define fdem_discrete_fragment_vibration_damping_h
 
-#include <fdem/core/force_contributor.h>
+#include <fdem/base/force_contributor.h>
 #include <fdem/discrete/free_fragments.h>
 
 #include <vector>

@@ -1,7 +1,7 @@
 #ifndef fdem_discrete_free_fragments_h
 #define fdem_discrete_free_fragments_h
 
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/nodal_state.h>
 
 #include <cstdint>
 #include <vector>

@@ -1,7 +1,7 @@
 #ifndef fdem_discrete_potential_contact_force_h
 #define fdem_discrete_potential_contact_force_h
 
-#include <fdem/core/force_contributor.h>
+#include <fdem/base/force_contributor.h>
 #include <fdem/discrete/contact_search.h>
 #include <fdem/discrete/joint_shear_law.h>
 #include <fdem/discrete/rigid_body_contact_damping.h>

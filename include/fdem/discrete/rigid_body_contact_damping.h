@@ -1,7 +1,7 @@
 #ifndef fdem_discrete_rigid_body_contact_damping_h
 #define fdem_discrete_rigid_body_contact_damping_h
 
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/nodal_state.h>
 #include <fdem/discrete/free_fragments.h>
 
 #include <cstdint>

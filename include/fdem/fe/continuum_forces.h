@@ -1,8 +1,8 @@
 #ifndef fdem_fe_continuum_forces_h
 #define fdem_fe_continuum_forces_h
 
-#include <fdem/core/force_contributor.h>
-#include <fdem/core/parallel.h>
+#include <fdem/base/force_contributor.h>
+#include <fdem/base/parallel.h>
 
 #include <array>
 #include <string>

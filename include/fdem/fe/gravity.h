@@ -1,7 +1,7 @@
 #ifndef fdem_fe_gravity_h
 #define fdem_fe_gravity_h
 
-#include <fdem/core/force_contributor.h>
+#include <fdem/base/force_contributor.h>
 
 #include <string>
 #include <vector>

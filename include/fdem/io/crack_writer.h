@@ -1,7 +1,7 @@
 #ifndef fdem_io_crack_writer_h
 #define fdem_io_crack_writer_h
 
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/nodal_state.h>
 #include <fdem/discrete/fragments.h>
 #include <fdem/io/output_file.h>
 

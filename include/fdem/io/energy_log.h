@@ -1,7 +1,7 @@
 #ifndef fdem_io_energy_log_h
 #define fdem_io_energy_log_h
 
-#include <fdem/core/force_contributor.h>
+#include <fdem/base/force_contributor.h>
 #include <fdem/io/output_file.h>
 
 #include <fstream>

@@ -1,7 +1,7 @@
 #ifndef fdem_io_snapshot_writer_h
 #define fdem_io_snapshot_writer_h
 
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/nodal_state.h>
 
 #include <string>
 #include <utility>

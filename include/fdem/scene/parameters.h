@@ -1,8 +1,9 @@
 #ifndef fdem_scene_parameters_h
 #define fdem_scene_parameters_h
 
-#include <fdem/boundary/time_history.h>
+#include <fdem/base/errors.h>
 #include <fdem/scene/contact_parameters.h>
+#include <fdem/scene/time_history.h>
 
 #include <array>
 #include <iosfwd>
@@ -17,14 +18,6 @@ namespace dealii
 
 namespace fdem
 {
-  // An error in what the user gave us (scene file, mesh, record): the run
-  // stops before any work with this message.
-  class InputError : public std::runtime_error
-  {
-  public:
-    using std::runtime_error::runtime_error;
-  };
-
   // The non-empty names of a comma-separated list entry ("a, b, c").
   std::vector<std::string>
   split_names(const std::string &list);

@@ -1,7 +1,7 @@
-#ifndef fdem_fe_geostatic_solver_h
-#define fdem_fe_geostatic_solver_h
+#ifndef fdem_driver_geostatic_solver_h
+#define fdem_driver_geostatic_solver_h
 
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/nodal_state.h>
 
 #include <functional>
 

@@ -1,5 +1,5 @@
-#ifndef fdem_core_parallel_h
-#define fdem_core_parallel_h
+#ifndef fdem_base_parallel_h
+#define fdem_base_parallel_h
 
 #include <deal.II/base/multithread_info.h>
 #include <deal.II/base/parallel.h>

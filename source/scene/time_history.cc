@@ -1,4 +1,4 @@
-#include <fdem/boundary/time_history.h>
+#include <fdem/scene/time_history.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/numbers.h>

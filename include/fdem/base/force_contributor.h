@@ -1,7 +1,7 @@
-#ifndef fdem_core_force_contributor_h
-#define fdem_core_force_contributor_h
+#ifndef fdem_base_force_contributor_h
+#define fdem_base_force_contributor_h
 
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/nodal_state.h>
 
 #include <string>
 #include <utility>

@@ -1,5 +1,5 @@
-#ifndef fdem_core_set_up_checks_h
-#define fdem_core_set_up_checks_h
+#ifndef fdem_driver_set_up_checks_h
+#define fdem_driver_set_up_checks_h
 
 #include <array>
 #include <memory>

@@ -1,4 +1,4 @@
-#include <fdem/scene/classical_methods.h>
+#include <fdem/analysis/classical_methods.h>
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 // This header is included by every file that takes a seismic input, so it
 // deliberately includes no deal.II header: the expression parser lives in
 // time_history.cc behind a std::function.
-#ifndef fdem_boundary_time_history_h
-#define fdem_boundary_time_history_h
+#ifndef fdem_scene_time_history_h
+#define fdem_scene_time_history_h
 
 #include <functional>
 #include <string>

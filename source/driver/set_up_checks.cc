@@ -1,7 +1,7 @@
-#include <fdem/core/nodal_state.h>
-#include <fdem/core/set_up_checks.h>
+#include <fdem/base/errors.h>
+#include <fdem/base/nodal_state.h>
+#include <fdem/driver/set_up_checks.h>
 #include <fdem/fe/body.h>
-#include <fdem/scene/parameters.h>
 
 #include <algorithm>
 #include <cmath>

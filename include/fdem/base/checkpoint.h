@@ -1,7 +1,7 @@
-#ifndef fdem_io_checkpoint_h
-#define fdem_io_checkpoint_h
+#ifndef fdem_base_checkpoint_h
+#define fdem_base_checkpoint_h
 
-#include <fdem/scene/parameters.h>
+#include <fdem/base/errors.h>
 
 #include <cstdint>
 #include <string>
@@ -150,12 +150,6 @@ namespace fdem
   // restart; throws InputError if the file cannot be read.
   std::string
   file_hash(const std::string &path);
-
-  // The scene of a checkpoint: its stored parameters (every entry, as the
-  // run parsed them, include files resolved) read back against the stored
-  // folder of the scene file.
-  Parameters
-  checkpoint_parameters(const std::string &file);
 
   // SIGINT and SIGTERM: the handlers only set a flag, which the run loop
   // polls; it then writes a checkpoint and stops (fdem exits with 4). The

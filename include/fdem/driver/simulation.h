@@ -1,9 +1,9 @@
-#ifndef fdem_core_simulation_h
-#define fdem_core_simulation_h
+#ifndef fdem_driver_simulation_h
+#define fdem_driver_simulation_h
 
-#include <fdem/core/errors.h>
-#include <fdem/core/force_contributor.h>
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/errors.h>
+#include <fdem/base/force_contributor.h>
+#include <fdem/base/nodal_state.h>
 #include <fdem/scene/parameters.h>
 
 #include <array>
@@ -159,6 +159,12 @@ namespace fdem
   private:
     std::unique_ptr<Impl> impl;
   };
+
+  // The scene of a checkpoint: its stored parameters (every entry, as the
+  // run parsed them, include files resolved) read back against the stored
+  // folder of the scene file.
+  Parameters
+  checkpoint_parameters(const std::string &file);
 
   // Owns what a process needs around the library: MPI (for Trilinos) and
   // the thread count. Construct one in main().

@@ -1,5 +1,5 @@
-#include <fdem/core/errors.h>
-#include <fdem/io/checkpoint.h>
+#include <fdem/base/checkpoint.h>
+#include <fdem/base/errors.h>
 
 #include <hdf5.h>
 
@@ -501,20 +501,6 @@ namespace fdem
                   "%016llx",
                   static_cast<unsigned long long>(h));
     return hex;
-  }
-
-  Parameters
-  checkpoint_parameters(const std::string &file)
-  {
-    const auto  f = CheckpointFile::open(file);
-    const auto  g = f.root().group("scene");
-    std::string text, base_dir, name;
-    g.read("parameters", text);
-    g.read("base directory", base_dir);
-    g.read("scene file", name);
-    return Parameters::from_string(text,
-                                   base_dir,
-                                   file + " (scene " + name + ")");
   }
 
   namespace

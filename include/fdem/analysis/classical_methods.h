@@ -1,5 +1,5 @@
-#ifndef fdem_scene_classical_methods_h
-#define fdem_scene_classical_methods_h
+#ifndef fdem_analysis_classical_methods_h
+#define fdem_analysis_classical_methods_h
 
 #include <fdem/analysis/newmark.h>
 #include <fdem/scene/parameters.h>

@@ -12,8 +12,8 @@
 #include <deal.II/lac/vector.h>
 
 #include <fdem/boundary/kinematic_constraints.h>
+#include <fdem/driver/geostatic_solver.h>
 #include <fdem/fe/body.h>
-#include <fdem/fe/geostatic_solver.h>
 
 #include <cmath>
 

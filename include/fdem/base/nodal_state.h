@@ -1,5 +1,5 @@
-#ifndef fdem_core_nodal_state_h
-#define fdem_core_nodal_state_h
+#ifndef fdem_base_nodal_state_h
+#define fdem_base_nodal_state_h
 
 #include <cstddef>
 #include <vector>

@@ -6,8 +6,8 @@
 #include <fdem/boundary/absorbing_boundary.h>
 #include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/core/central_difference.h>
-#include <fdem/core/set_up_checks.h>
-#include <fdem/core/simulation.h>
+#include <fdem/driver/set_up_checks.h>
+#include <fdem/driver/simulation.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/discrete/fragment_vibration_damping.h>
 #include <fdem/discrete/fragments.h>
@@ -15,9 +15,9 @@
 #include <fdem/discrete/potential_contact_force.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
-#include <fdem/fe/geostatic_solver.h>
+#include <fdem/driver/geostatic_solver.h>
 #include <fdem/fe/gravity.h>
-#include <fdem/io/checkpoint.h>
+#include <fdem/base/checkpoint.h>
 #include <fdem/io/crack_writer.h>
 #include <fdem/io/energy_log.h>
 #include <fdem/io/output_file.h>
@@ -2052,6 +2052,20 @@ namespace fdem
     m.hand_fragments_to_contact();
     m.integrator.forget_level();
     m.initialized = true;
+  }
+
+  Parameters
+  checkpoint_parameters(const std::string &file)
+  {
+    const auto  f = CheckpointFile::open(file);
+    const auto  g = f.root().group("scene");
+    std::string text, base_dir, name;
+    g.read("parameters", text);
+    g.read("base directory", base_dir);
+    g.read("scene file", name);
+    return Parameters::from_string(text,
+                                   base_dir,
+                                   file + " (scene " + name + ")");
   }
 
   struct Session::Impl
