@@ -1,0 +1,278 @@
+// The initial state of a run: the stable time step, the geostatic state of
+// the elastic bodies (static solve), the settling of the blocks (damped
+// dynamic relaxation) with the quiet boundaries held, whose reactions then
+// become constant loads, and the bodies' initial velocities.
+#include <fdem/driver/geostatic_solver.h>
+#include <fdem/driver/set_up_checks.h>
+
+#include "simulation_impl.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace fdem
+{
+  namespace
+  {
+    // The nodes of the absorbing boundaries with static reactions that no
+    // other constraint holds, held along their normal while the initial
+    // state settles (a corner node of two boundaries gets both normals: it
+    // is fixed).
+    std::vector<unsigned int>
+    hold_quiet_boundaries(Simulation::Impl &m)
+    {
+      const auto                held_nodes = m.absorbing.held_nodes();
+      std::vector<unsigned int> held;
+      for (const auto &h : held_nodes)
+        if (!m.constraints.is_constrained(h.node))
+          held.push_back(h.node);
+      std::sort(held.begin(), held.end());
+      held.erase(std::unique(held.begin(), held.end()), held.end());
+      // A corner node of two boundaries gets both normals (it is fixed).
+      for (const auto &h : held_nodes)
+        if (std::binary_search(held.begin(), held.end(), h.node))
+          m.constraints.roller(h.node, h.nx, h.ny);
+      return held;
+    }
+
+    // The static solve of each elastic body under its initial loads.
+    void
+    solve_static(Simulation::Impl &m)
+    {
+      auto &s      = m.s;
+      auto  forces = [&m](NodalState &st) {
+        m.integrator.compute_forces(st, 0);
+      };
+      for (const auto &b : m.bodies)
+        if (!b->discontinuous)
+          {
+            // A signal stops the solve at its next Newton iteration.
+            const auto checked_forces = [&](NodalState &st) {
+              if (const int sig = stop_signal())
+                throw Interrupted(
+                  std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                  " during the static solve of body '" + b->parameters.name +
+                  "'");
+              forces(st);
+            };
+            const auto r =
+              solve_geostatic(*b,
+                              s,
+                              m.constraints,
+                              checked_forces,
+                              m.prm.initial_state.solver_tolerance);
+            if (r.newton_iterations > 0 && !r.solved)
+              std::cerr << "fdem: warning: the static solve of body '"
+                        << b->parameters.name
+                        << "' stopped at a relative residual of " << r.residual
+                        << "\n";
+          }
+    }
+
+    // The holds' reactions become constant loads: minus the normal part of
+    // the unbalanced force (all of it at a corner held along two normals).
+    void
+    release_holds(Simulation::Impl &m, const std::vector<unsigned int> &held)
+    {
+      auto &s = m.s;
+      m.integrator.compute_forces(s, 0);
+      std::vector<double> rx(held.size()), ry(held.size());
+      for (const auto &e : m.constraints.entries())
+        {
+          const auto it = std::lower_bound(held.begin(), held.end(), e.node);
+          if (it == held.end() || *it != e.node)
+            continue;
+          const std::size_t k  = it - held.begin();
+          const double      fx = s.fx[e.node], fy = s.fy[e.node];
+          if (e.kind == 1)
+            {
+              const double fn = fx * e.nx + fy * e.ny;
+              rx[k]           = -fn * e.nx;
+              ry[k]           = -fn * e.ny;
+            }
+          else
+            {
+              rx[k] = -fx;
+              ry[k] = -fy;
+            }
+        }
+      m.constraints.release(held);
+      m.absorbing.set_static_loads(held, rx, ry, s);
+    }
+  } // namespace
+
+  // Stable step from the linearised scene at the reference state, and the
+  // step of the run: the user's, refused above the limit, or the safety
+  // factor times the limit.
+  void
+  Simulation::Impl::find_time_step()
+  {
+    // Contacts that form later are not in the power iteration; their
+    // contributors give an upper bound that adds to it (Weyl).
+    double lambda = integrator.max_eigenvalue(s);
+    // A power iteration that gives no positive, finite frequency has
+    // failed (a sliver element that the finite-difference probe inverts
+    // gives NaN forces); the step would be meaningless (it was 5e29 s).
+    if (continuum.n_cells() > 0 && !(lambda > 0 && std::isfinite(lambda)))
+      {
+        std::ostringstream msg;
+        msg << prm.file
+            << ": the stable time step cannot be estimated (the power "
+               "iteration on the mesh's stiffness gave a largest eigenvalue of "
+            << lambda << " 1/s^2). The element with the shortest wave "
+            << "transit time is " << thinnest_element(bodies, s)
+            << ": a sliver element of nearly no area makes the estimate fail; "
+               "remesh it";
+        throw InputError(msg.str());
+      }
+    for (const auto *c : integrator.contributors)
+      lambda += c->eigenvalue_bound(s);
+    dt_stable = integrator.critical_time_step(lambda);
+    if (prm.time.time_step > 0)
+      {
+        if (prm.time.time_step > dt_stable)
+          {
+            std::ostringstream msg;
+            // The limit is shown rounded down to 6 digits, so that the
+            // value shown is one that passes.
+            const double unit =
+              std::pow(10., std::floor(std::log10(dt_stable)) - 5);
+            const double limit = std::floor(dt_stable / unit) * unit;
+            char         text[32];
+            std::snprintf(text, sizeof(text), "%.6g", limit);
+            msg << prm.file
+                << ": entry 'Time/Time step' = " << prm.time.time_step
+                << " s is above the stable limit of this scene, " << text
+                << " s (largest frequency of the mesh and penalties); "
+                   "use at most that, or 0 for the automatic step";
+            throw InputError(msg.str());
+          }
+        dt = prm.time.time_step;
+      }
+    else
+      dt = prm.time.safety_factor * dt_stable;
+  }
+
+  void
+  Simulation::initialize()
+  {
+    auto &m = *impl;
+    auto &s = m.s;
+    m.find_time_step();
+    const auto held = hold_quiet_boundaries(m);
+    if (m.prm.initial_state.static_solve)
+      solve_static(m);
+    if (m.prm.initial_state.dynamic_relaxation)
+      m.relax();
+    if (!held.empty())
+      release_holds(m, held);
+    for (const auto &b : m.bodies)
+      for (unsigned int k = 0; k < b->n_nodes; ++k)
+        {
+          s.vx[b->first_node + k] = b->parameters.initial_velocity[0];
+          s.vy[b->first_node + k] = b->parameters.initial_velocity[1];
+        }
+    m.x_start = s.x;
+    m.y_start = s.y;
+    reset_energy_balance();
+    m.initialized = true;
+  }
+
+  void
+  Simulation::Impl::relax()
+  {
+    const auto &ip   = prm.initial_state;
+    double      wmax = 0;
+    for (std::size_t i = 0; i < s.n_nodes(); ++i)
+      wmax = std::max(wmax,
+                      std::hypot(gravity.weight_x()[i], gravity.weight_y()[i]));
+    if (wmax == 0)
+      return;
+    // The model settles under its initial loads: prescribed velocities
+    // held at zero and time-dependent loads (an incident wave) at t = 0.
+    integrator.local_damping = ip.relaxation_damping;
+    constraints.set_at_rest(true);
+    std::vector<double> rx, ry;
+    double              rmax       = 0;
+    unsigned int        worst      = 0;
+    unsigned long       k          = 0;
+    const auto          t0         = std::chrono::steady_clock::now();
+    auto                last_print = t0;
+    bool                printed    = false;
+    for (; k < ip.max_relaxation_steps; ++k)
+      {
+        if (const int sig = stop_signal())
+          throw Interrupted(std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                            " during the dynamic relaxation of the initial "
+                            "state, at its step " +
+                            std::to_string(k));
+        s.time = 0;
+        step(dt, false);
+        if (prm.output.progress && k > 0 && k % 1000 == 0)
+          {
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - last_print).count() > 2)
+              {
+                last_print = now;
+                printed    = true;
+                std::fprintf(stderr,
+                             "\rrelaxation: step %lu of at most %lu, "
+                             "unbalanced force %.3g of the largest nodal "
+                             "weight (tolerance %.3g)   ",
+                             k,
+                             static_cast<unsigned long>(
+                               ip.max_relaxation_steps),
+                             rmax / wmax,
+                             ip.relaxation_tolerance);
+              }
+          }
+        if (k % 10 == 0)
+          {
+            rx = s.fx;
+            ry = s.fy;
+            constraints.project(rx, ry);
+            rmax = 0;
+            for (std::size_t i = 0; i < s.n_nodes(); ++i)
+              if (const double r = std::hypot(rx[i], ry[i]); r > rmax)
+                {
+                  rmax  = r;
+                  worst = i;
+                }
+            if (rmax < ip.relaxation_tolerance * wmax)
+              break;
+          }
+      }
+    if (printed)
+      std::fprintf(stderr, "\n");
+    // Not settled: say so. On absorbing boundaries with static reactions
+    // the loads then miss what has not reached the boundary yet, and the
+    // whole model drifts through the dashpots at (missing load) / (rho c A)
+    // (the rock fall scene sank at 1-3 cm/s after 20,000 steps).
+    if (k == ip.max_relaxation_steps)
+      std::cerr << "fdem: warning: dynamic relaxation stopped after "
+                << ip.max_relaxation_steps
+                << " steps ('Initial state/Maximum relaxation steps') with an "
+                   "unbalanced force of "
+                << rmax / wmax
+                << " times the largest nodal weight, above 'Relaxation "
+                   "tolerance' = "
+                << ip.relaxation_tolerance << ", at node " << worst << " ("
+                << s.x[worst] << ", " << s.y[worst]
+                << "): the initial state is not at rest. Absorbing "
+                   "boundaries with static reactions then miss the "
+                   "unbalanced load, and the model drifts through their "
+                   "dashpots; allow more steps or a larger tolerance\n";
+    integrator.local_damping = 0;
+    constraints.set_at_rest(false);
+    std::fill(s.vx.begin(), s.vx.end(), 0.);
+    std::fill(s.vy.begin(), s.vy.end(), 0.);
+    s.time = 0;
+    s.step = 0;
+  }
+
+} // namespace fdem
