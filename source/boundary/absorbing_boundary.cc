@@ -2,6 +2,7 @@
 #include <deal.II/fe/fe_values.h>
 
 #include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/base/parallel.h>
 #include <fdem/boundary/absorbing_boundary.h>
 #include <fdem/fe/body.h>
@@ -220,28 +221,29 @@ namespace fdem
   }
 
   void
-  AbsorbingBoundary::save(const CheckpointGroup &g) const
+  AbsorbingBoundary::transfer(const CheckpointGroup &g, const bool loading)
   {
-    g.write("absorbed", absorbed);
-    g.write("incident_work", incident_work);
+    fdem::transfer(g, loading, "absorbed", absorbed);
+    fdem::transfer(g, loading, "incident_work", incident_work);
     // The static loads come from the initial state, which a restart does
     // not run again.
-    g.write("load_node", load_node);
-    g.write("load_fx", load_fx);
-    g.write("load_fy", load_fy);
-    g.write("load_x0", load_x0);
-    g.write("load_y0", load_y0);
+    fdem::transfer(g, loading, "load_node", load_node);
+    fdem::transfer(g, loading, "load_fx", load_fx);
+    fdem::transfer(g, loading, "load_fy", load_fy);
+    fdem::transfer(g, loading, "load_x0", load_x0);
+    fdem::transfer(g, loading, "load_y0", load_y0);
+  }
+
+  void
+  AbsorbingBoundary::save(const CheckpointGroup &g) const
+  {
+    // Saving reads the members only.
+    const_cast<AbsorbingBoundary *>(this)->transfer(g, false);
   }
 
   void
   AbsorbingBoundary::load(const CheckpointGroup &g)
   {
-    g.read("absorbed", absorbed);
-    g.read("incident_work", incident_work);
-    g.read("load_node", load_node);
-    g.read("load_fx", load_fx);
-    g.read("load_fy", load_fy);
-    g.read("load_x0", load_x0);
-    g.read("load_y0", load_y0);
+    transfer(g, true);
   }
 } // namespace fdem

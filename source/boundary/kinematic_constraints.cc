@@ -31,7 +31,7 @@ namespace fdem
     if (index_of_node[node] < 0)
       {
         index_of_node[node] = entries_.size();
-        entries_.push_back({node, 3, 0, 0, -1, -1, -1, -1});
+        entries_.push_back({node, Entry::unset, 0, 0, -1, -1, -1, -1});
       }
     return entries_[index_of_node[node]];
   }
@@ -69,10 +69,12 @@ namespace fdem
   {
     for (const unsigned int n : nodes)
       if (is_constrained(n))
-        entries_[index_of_node[n]].kind = 4; // marked for removal
+        entries_[index_of_node[n]].kind = Entry::removed;
     entries_.erase(std::remove_if(entries_.begin(),
                                   entries_.end(),
-                                  [](const Entry &e) { return e.kind == 4; }),
+                                  [](const Entry &e) {
+                                    return e.kind == Entry::removed;
+                                  }),
                    entries_.end());
     std::fill(index_of_node.begin(), index_of_node.end(), -1);
     for (std::size_t k = 0; k < entries_.size(); ++k)
@@ -83,7 +85,7 @@ namespace fdem
   KinematicConstraints::fix(const unsigned int node)
   {
     auto &e = entry(node);
-    e.kind  = 0;
+    e.kind  = Entry::fixed;
   }
 
   void
@@ -92,16 +94,16 @@ namespace fdem
                                const double       ny)
   {
     auto &e = entry(node);
-    if (e.kind == 0 || e.kind == 2)
+    if (e.kind == Entry::fixed || e.kind == Entry::prescribed)
       return;
-    if (e.kind == 1)
+    if (e.kind == Entry::normal)
       {
         // Already held along a normal: a second, different normal fixes it.
         if (std::abs(e.nx * ny - e.ny * nx) > 1e-6)
-          e.kind = 0;
+          e.kind = Entry::fixed;
         return;
       }
-    e.kind = 1;
+    e.kind = Entry::normal;
     e.nx   = nx;
     e.ny   = ny;
   }
@@ -140,7 +142,7 @@ namespace fdem
     const int fx = constrain_x ? add_expression(vx_expression) : -1;
     const int fy = constrain_y ? add_expression(vy_expression) : -1;
     auto     &e  = entry(node);
-    e.kind       = 2;
+    e.kind       = Entry::prescribed;
     e.fx         = fx;
     e.fy         = fy;
   }
@@ -158,9 +160,9 @@ namespace fdem
       return int(histories.size() - 1);
     };
     auto &e = entry(node);
-    if (e.kind != 2)
+    if (e.kind != Entry::prescribed)
       {
-        e.kind = 2;
+        e.kind = Entry::prescribed;
         e.fx = e.fy = -1;
       }
     if (vx)
@@ -276,16 +278,16 @@ namespace fdem
         double             px = wx, py = wy;
         switch (e.kind)
           {
-            case 0:
+            case Entry::fixed:
               px = py = 0;
               break;
-              case 1: {
+              case Entry::normal: {
                 const double vn = wx * e.nx + wy * e.ny;
                 px              = wx - vn * e.nx;
                 py              = wy - vn * e.ny;
                 break;
               }
-              case 2: {
+              case Entry::prescribed: {
                 if (at_rest)
                   {
                     px = e.holds_x() ? 0. : wx;
@@ -325,15 +327,15 @@ namespace fdem
     for (const auto &e : entries_)
       {
         const unsigned int i = e.node;
-        if (e.kind == 0)
+        if (e.kind == Entry::fixed)
           ux[i] = uy[i] = 0;
-        else if (e.kind == 1)
+        else if (e.kind == Entry::normal)
           {
             const double un = ux[i] * e.nx + uy[i] * e.ny;
             ux[i] -= un * e.nx;
             uy[i] -= un * e.ny;
           }
-        else if (e.kind == 2)
+        else if (e.kind == Entry::prescribed)
           {
             if (e.holds_x())
               ux[i] = 0;

@@ -65,18 +65,20 @@ namespace fdem
           continue;
         const unsigned int k  = e.node - body.first_node;
         const auto         dx = body.node_dof_x[k], dy = body.node_dof_y[k];
-        if (e.kind == 0 || (e.kind == 2 && e.holds_x()))
+        if (e.kind == KinematicConstraints::Entry::fixed ||
+            (e.kind == KinematicConstraints::Entry::prescribed && e.holds_x()))
           held(e.node, 1, 0);
-        if (e.kind == 0 || (e.kind == 2 && e.holds_y()))
+        if (e.kind == KinematicConstraints::Entry::fixed ||
+            (e.kind == KinematicConstraints::Entry::prescribed && e.holds_y()))
           held(e.node, 0, 1);
-        if (e.kind == 1)
+        if (e.kind == KinematicConstraints::Entry::normal)
           held(e.node, e.nx, e.ny);
-        if (e.kind == 0)
+        if (e.kind == KinematicConstraints::Entry::fixed)
           {
             cm.add_line(dx);
             cm.add_line(dy);
           }
-        else if (e.kind == 1)
+        else if (e.kind == KinematicConstraints::Entry::normal)
           {
             if (std::abs(e.nx) >= std::abs(e.ny))
               {

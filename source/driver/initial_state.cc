@@ -2,6 +2,7 @@
 // the elastic bodies (static solve), the settling of the blocks (damped
 // dynamic relaxation) with the quiet boundaries held, whose reactions then
 // become constant loads, and the bodies' initial velocities.
+#include <fdem/base/warnings.h>
 #include <fdem/driver/geostatic_solver.h>
 #include <fdem/driver/set_up_checks.h>
 
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <iostream>
 #include <sstream>
 
 namespace fdem
@@ -67,10 +67,12 @@ namespace fdem
                               checked_forces,
                               m.prm.initial_state.solver_tolerance);
             if (r.newton_iterations > 0 && !r.solved)
-              std::cerr << "fdem: warning: the static solve of body '"
-                        << b->parameters.name
-                        << "' stopped at a relative residual of " << r.residual
-                        << "\n";
+              {
+                std::ostringstream msg;
+                msg << "the static solve of body '" << b->parameters.name
+                    << "' stopped at a relative residual of " << r.residual;
+                warn(msg.str());
+              }
           }
     }
 
@@ -89,7 +91,7 @@ namespace fdem
             continue;
           const std::size_t k  = it - held.begin();
           const double      fx = s.fx[e.node], fy = s.fy[e.node];
-          if (e.kind == 1)
+          if (e.kind == KinematicConstraints::Entry::normal)
             {
               const double fn = fx * e.nx + fy * e.ny;
               rx[k]           = -fn * e.nx;
@@ -103,6 +105,52 @@ namespace fdem
         }
       m.constraints.release(held);
       m.absorbing.set_static_loads(held, rx, ry, s);
+    }
+    // The largest unbalanced nodal force of the relaxation (the
+    // constrained parts projected out) and its node.
+    double
+    unbalanced_force(Simulation::Impl    &m,
+                     std::vector<double> &rx,
+                     std::vector<double> &ry,
+                     unsigned int        &worst)
+    {
+      rx = m.s.fx;
+      ry = m.s.fy;
+      m.constraints.project(rx, ry);
+      double rmax = 0;
+      for (std::size_t i = 0; i < m.s.n_nodes(); ++i)
+        if (const double r = std::hypot(rx[i], ry[i]); r > rmax)
+          {
+            rmax  = r;
+            worst = i;
+          }
+      return rmax;
+    }
+
+    // A relaxation that did not settle. On absorbing boundaries with static
+    // reactions the loads then miss what has not reached the boundary yet,
+    // and the whole model drifts through the dashpots at (missing load) /
+    // (rho c A) (the rock fall scene sank at 1-3 cm/s after 20,000 steps).
+    void
+    warn_unsettled(const Simulation::Impl &m,
+                   const double            unbalanced,
+                   const unsigned int      worst)
+    {
+      std::ostringstream msg;
+      msg << "dynamic relaxation stopped after "
+          << m.prm.initial_state.max_relaxation_steps
+          << " steps ('Initial state/Maximum relaxation steps') with an "
+             "unbalanced force of "
+          << unbalanced
+          << " times the largest nodal weight, above 'Relaxation "
+             "tolerance' = "
+          << m.prm.initial_state.relaxation_tolerance << ", at node " << worst
+          << " (" << m.s.x[worst] << ", " << m.s.y[worst]
+          << "): the initial state is not at rest. Absorbing "
+             "boundaries with static reactions then miss the "
+             "unbalanced load, and the model drifts through their "
+             "dashpots; allow more steps or a larger tolerance";
+      warn(msg.str());
     }
   } // namespace
 
@@ -233,40 +281,15 @@ namespace fdem
           }
         if (k % 10 == 0)
           {
-            rx = s.fx;
-            ry = s.fy;
-            constraints.project(rx, ry);
-            rmax = 0;
-            for (std::size_t i = 0; i < s.n_nodes(); ++i)
-              if (const double r = std::hypot(rx[i], ry[i]); r > rmax)
-                {
-                  rmax  = r;
-                  worst = i;
-                }
+            rmax = unbalanced_force(*this, rx, ry, worst);
             if (rmax < ip.relaxation_tolerance * wmax)
               break;
           }
       }
     if (printed)
       std::fprintf(stderr, "\n");
-    // Not settled: say so. On absorbing boundaries with static reactions
-    // the loads then miss what has not reached the boundary yet, and the
-    // whole model drifts through the dashpots at (missing load) / (rho c A)
-    // (the rock fall scene sank at 1-3 cm/s after 20,000 steps).
     if (k == ip.max_relaxation_steps)
-      std::cerr << "fdem: warning: dynamic relaxation stopped after "
-                << ip.max_relaxation_steps
-                << " steps ('Initial state/Maximum relaxation steps') with an "
-                   "unbalanced force of "
-                << rmax / wmax
-                << " times the largest nodal weight, above 'Relaxation "
-                   "tolerance' = "
-                << ip.relaxation_tolerance << ", at node " << worst << " ("
-                << s.x[worst] << ", " << s.y[worst]
-                << "): the initial state is not at rest. Absorbing "
-                   "boundaries with static reactions then miss the "
-                   "unbalanced load, and the model drifts through their "
-                   "dashpots; allow more steps or a larger tolerance\n";
+      warn_unsettled(*this, rmax / wmax, worst);
     integrator.local_damping = 0;
     constraints.set_at_rest(false);
     std::fill(s.vx.begin(), s.vx.end(), 0.);

@@ -2,8 +2,10 @@
 
 #include <fdem/io/crack_writer.h>
 #include <fdem/io/energy_log.h>
+#include <fdem/io/fragment_logs.h>
 #include <fdem/io/output_file.h>
 #include <fdem/io/snapshot_writer.h>
+#include <fdem/io/wall_log.h>
 
 #include "outputs.h"
 #include "simulation_impl.h"
@@ -293,7 +295,7 @@ namespace fdem
       void
       write(Simulation::Impl &m, bool) override
       {
-        const auto values = m.owner->probes();
+        const auto values = m.owner->joint_values();
         if (values.empty())
           return;
         if (!file.is_open())

@@ -25,6 +25,25 @@ namespace fdem
         m.outputs->close();
       }
     };
+    // What the run reports at its end (but the energy error).
+    void
+    summarize(const Simulation::Impl &m, const double wall, RunSummary &r)
+    {
+      const auto &rc     = m.control;
+      const auto &s      = m.s;
+      r.stop_signal      = rc.signal();
+      r.steps            = s.step;
+      r.time             = s.time;
+      r.time_step        = m.dt;
+      r.stable_time_step = m.dt_stable;
+      r.wall_seconds     = wall;
+      r.n_cells          = m.continuum.n_cells();
+      r.n_nodes          = s.n_nodes();
+      r.ns_per_cell_step =
+        rc.steps_this_run() > 0 ?
+          1e9 * wall / (double(rc.steps_this_run()) * r.n_cells) :
+          0;
+    }
   } // namespace
 
   RunSummary
@@ -96,18 +115,7 @@ namespace fdem
     if (m.prm.output.progress)
       std::fprintf(stderr, "\n");
 
-    r.stop_signal      = rc.signal();
-    r.steps            = s.step;
-    r.time             = s.time;
-    r.time_step        = m.dt;
-    r.stable_time_step = m.dt_stable;
-    r.wall_seconds     = wall;
-    r.n_cells          = m.continuum.n_cells();
-    r.n_nodes          = s.n_nodes();
-    r.ns_per_cell_step =
-      rc.steps_this_run() > 0 ?
-        1e9 * wall / (double(rc.steps_this_run()) * r.n_cells) :
-        0;
+    summarize(m, wall, r);
     r.energy_error = energy_balance_error();
     return r;
   }

@@ -1,8 +1,8 @@
 #include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/scene/parameters.h>
 
 #include "run_control.h"
-#include "transfer.h"
 
 #include <cstdio>
 

@@ -1,11 +1,12 @@
+#include <fdem/base/warnings.h>
 #include <fdem/driver/set_up_checks.h>
 
 #include "simulation_impl.h"
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <map>
+#include <sstream>
 
 namespace fdem
 {
@@ -21,11 +22,14 @@ namespace fdem
           make_velocity_history(g.spec, prm.base_dir));
         // A record that starts after the end gives no input at all.
         if (h->n_samples() > 1 && h->start_time() >= prm.time.end_time)
-          std::cerr << "fdem: warning: " << prm.file << ": subsection '"
-                    << where
-                    << "': the record starts at t = " << h->start_time()
-                    << " s, at or after the end time " << prm.time.end_time
-                    << " s: it gives no input in this run\n";
+          {
+            std::ostringstream msg;
+            msg << prm.file << ": subsection '" << where
+                << "': the record starts at t = " << h->start_time()
+                << " s, at or after the end time " << prm.time.end_time
+                << " s: it gives no input in this run";
+            warn(msg.str());
+          }
         return h;
       }
     catch (const std::exception &e)

@@ -76,7 +76,7 @@ namespace fdem
   }
 
   std::vector<std::pair<std::string, double>>
-  Simulation::probes() const
+  Simulation::joint_values() const
   {
     std::vector<std::pair<std::string, double>> out;
     for (const auto *c : impl->integrator.contributors)

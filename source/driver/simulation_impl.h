@@ -7,6 +7,7 @@
 #define fdem_driver_simulation_impl_h
 
 #include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/boundary/absorbing_boundary.h>
 #include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/core/central_difference.h>
@@ -22,7 +23,6 @@
 #include <fdem/scene/mesh_reader.h>
 
 #include "run_control.h"
-#include "transfer.h"
 
 #include <memory>
 #include <string>

@@ -76,7 +76,7 @@ namespace fdem::study
           Simulation sim(p);
           sim.initialize();
           sim.run();
-          for (const auto &[what, value] : sim.probes())
+          for (const auto &[what, value] : sim.joint_values())
             if (what.size() > 9 &&
                 what.compare(what.size() - 9, 9, " max slip") == 0)
               t.slip = std::max(t.slip, value);

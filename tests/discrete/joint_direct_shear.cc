@@ -69,7 +69,7 @@ main(int argc, char **argv)
     return u / nodes.size();
   };
   auto probe = [&](const std::string &name) {
-    for (const auto &[n, v] : sim.probes())
+    for (const auto &[n, v] : sim.joint_values())
       if (n == name)
         return v;
     return 0.;

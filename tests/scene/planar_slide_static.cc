@@ -39,7 +39,7 @@ namespace
   double
   mean_slip(const fdem::Simulation &sim)
   {
-    for (const auto &p : sim.probes())
+    for (const auto &p : sim.joint_values())
       if (p.first == "joint mean slip")
         return p.second;
     return std::nan("");

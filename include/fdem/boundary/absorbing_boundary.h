@@ -98,6 +98,10 @@ namespace fdem
     }
 
   private:
+    // The state of save() and load(), one list for both ways.
+    void
+    transfer(const CheckpointGroup &g, bool loading);
+
     // One entry per node and boundary (a corner node shared by two
     // boundaries has two).
     std::vector<NodalDamping> damping_;

@@ -106,14 +106,24 @@ namespace fdem
 
     struct Entry
     {
+      // What an entry holds of its node's motion: all of it, the part
+      // along the normal (nx, ny) (a roller), or the prescribed components;
+      // `unset` is a new entry before its kind is given, `removed` one that
+      // release() deletes.
+      enum Kind : unsigned int
+      {
+        fixed      = 0,
+        normal     = 1,
+        prescribed = 2,
+        unset      = 3,
+        removed    = 4
+      };
       unsigned int node;
-      // Held direction(s): kind 0 = fixed, 1 = along the normal, 2 =
-      // prescribed components.
-      unsigned int kind;
+      Kind         kind;
       double       nx, ny;
       int          fx, fy; // expression index per component, -1 if none
       int          hx, hy; // history index per component, -1 if none
-      // For kind 2: whether the x (y) component is prescribed.
+      // For prescribed entries: whether the x (y) component is prescribed.
       bool
       holds_x() const
       {

@@ -108,15 +108,17 @@ namespace fdem
     void
     reset_energy_balance();
 
-    // The contributors' probes (joint slip, ...), as written to
-    // probes.csv.
+    // The contributors' named values of their joints (slip and stresses
+    // of each joint, ForceContributor::probes()), as written to joints.csv.
+    // Not the 'Probes' points (their velocities go to probes.csv) nor the
+    // contributors' series() (columns of energy.csv).
     std::vector<std::pair<std::string, double>>
-    probes() const;
+    joint_values() const;
     // The contact contributor (search, joint points), for tests and tools.
     const PotentialContactForce &
     contact() const;
 
-    // Probes.
+    // Sizes and lookups of the scene.
     unsigned int
     n_cells() const;
     unsigned int

@@ -1,6 +1,7 @@
-// Saving and loading a checkpoint by one function per part of the state.
-#ifndef fdem_driver_transfer_h
-#define fdem_driver_transfer_h
+// Saving and loading a checkpoint by one function per part of the state
+// (doc/architecture.md, "A run").
+#ifndef fdem_base_checkpoint_transfer_h
+#define fdem_base_checkpoint_transfer_h
 
 #include <fdem/base/checkpoint.h>
 
