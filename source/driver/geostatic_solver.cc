@@ -21,6 +21,182 @@ namespace fdem
 {
   using namespace dealii;
 
+  namespace
+  {
+    // Boundary constraints on the displacement increments (cm), and
+    // whether the held directions stop the three rigid motions of the
+    // body.
+    bool
+    increment_constraints(const Body                 &body,
+                          const NodalState           &s,
+                          const KinematicConstraints &constraints,
+                          AffineConstraints<double>  &cm)
+    {
+      // Whether the held directions stop the three rigid motions of the
+      // body: the Gram matrix of the rigid modes (x, y, rotation about the
+      // centroid) restricted to the held directions must be regular.
+      double xc = 0, yc = 0;
+      for (unsigned int k = 0; k < body.n_nodes; ++k)
+        {
+          xc += s.X[body.first_node + k] / body.n_nodes;
+          yc += s.Y[body.first_node + k] / body.n_nodes;
+        }
+      double Lc = 0;
+      for (unsigned int k = 0; k < body.n_nodes; ++k)
+        Lc = std::max(Lc,
+                      std::hypot(s.X[body.first_node + k] - xc,
+                                 s.Y[body.first_node + k] - yc));
+      Lc             = std::max(Lc, 1e-300);
+      double G[3][3] = {};
+      auto   held =
+        [&](const unsigned int node, const double dx_, const double dy_) {
+          const double r[3] = {
+            dx_, dy_, (-dx_ * (s.Y[node] - yc) + dy_ * (s.X[node] - xc)) / Lc};
+          for (unsigned int a = 0; a < 3; ++a)
+            for (unsigned int b = 0; b < 3; ++b)
+              G[a][b] += r[a] * r[b];
+        };
+      for (const auto &e : constraints.entries())
+        {
+          if (e.node < body.first_node ||
+              e.node >= body.first_node + body.n_nodes)
+            continue;
+          const unsigned int k  = e.node - body.first_node;
+          const auto         dx = body.node_dof_x[k], dy = body.node_dof_y[k];
+          if (e.kind == KinematicConstraints::Entry::fixed ||
+              (e.kind == KinematicConstraints::Entry::prescribed &&
+               e.holds_x()))
+            held(e.node, 1, 0);
+          if (e.kind == KinematicConstraints::Entry::fixed ||
+              (e.kind == KinematicConstraints::Entry::prescribed &&
+               e.holds_y()))
+            held(e.node, 0, 1);
+          if (e.kind == KinematicConstraints::Entry::normal)
+            held(e.node, e.nx, e.ny);
+          if (e.kind == KinematicConstraints::Entry::fixed)
+            {
+              cm.add_line(dx);
+              cm.add_line(dy);
+            }
+          else if (e.kind == KinematicConstraints::Entry::normal)
+            {
+              if (std::abs(e.nx) >= std::abs(e.ny))
+                {
+                  cm.add_line(dx);
+                  cm.add_entry(dx, dy, -e.ny / e.nx);
+                }
+              else
+                {
+                  cm.add_line(dy);
+                  cm.add_entry(dy, dx, -e.nx / e.ny);
+                }
+            }
+          else
+            {
+              if (e.holds_x())
+                cm.add_line(dx);
+              if (e.holds_y())
+                cm.add_line(dy);
+            }
+        }
+      cm.close();
+      {
+        const double det = G[0][0] * (G[1][1] * G[2][2] - G[1][2] * G[2][1]) -
+                           G[0][1] * (G[1][0] * G[2][2] - G[1][2] * G[2][0]) +
+                           G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
+        const double tr = G[0][0] + G[1][1] + G[2][2];
+        if (!(det > 1e-12 * tr * tr * tr))
+          return false; // a body free to move has no static solution
+      }
+      return true;
+    }
+
+    // Small-strain stiffness at the reference configuration.
+    void
+    assemble_stiffness(const Body                      &body,
+                       const AffineConstraints<double> &cm,
+                       TrilinosWrappers::SparseMatrix  &K)
+    {
+      const auto            &dh = body.dof_handler;
+      const auto             n  = dh.n_dofs();
+      DynamicSparsityPattern dsp(n);
+      DoFTools::make_sparsity_pattern(dh, dsp, cm, false);
+      K.reinit(dsp);
+      const auto        &mat = body.parameters.material;
+      const double       mu = mat.lame_mu(), lambda = mat.lame_lambda();
+      FEValues<2>        fe_values(*body.mapping,
+                            *body.fe,
+                            *body.quadrature,
+                            update_gradients | update_JxW_values);
+      const unsigned int dpc = body.fe->n_dofs_per_cell();
+      FullMatrix<double> cell_matrix(dpc, dpc);
+      std::vector<types::global_dof_index> local(dpc);
+      const FEValuesExtractors::Vector     u(0);
+      for (const auto &cell : dh.active_cell_iterators())
+        {
+          fe_values.reinit(cell);
+          cell_matrix = 0;
+          for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+            for (unsigned int i = 0; i < dpc; ++i)
+              {
+                const auto   ei = fe_values[u].symmetric_gradient(i, q);
+                const double di = fe_values[u].divergence(i, q);
+                for (unsigned int j = 0; j < dpc; ++j)
+                  cell_matrix(i, j) +=
+                    (2 * mu * (ei * fe_values[u].symmetric_gradient(j, q)) +
+                     lambda * di * fe_values[u].divergence(j, q)) *
+                    fe_values.JxW(q);
+              }
+          cell->get_dof_indices(local);
+          cm.distribute_local_to_global(cell_matrix, local, K);
+        }
+      K.compress(VectorOperation::add);
+    }
+
+    // The AMG preconditioner of the stiffness, with the body's rigid
+    // translations as its near null space.
+    void
+    set_up_amg(const Body                           &body,
+               const TrilinosWrappers::SparseMatrix &K,
+               TrilinosWrappers::PreconditionAMG    &amg)
+    {
+      const auto                                       &dh = body.dof_handler;
+      TrilinosWrappers::PreconditionAMG::AdditionalData data;
+      data.elliptic              = true;
+      data.higher_order_elements = false;
+      data.smoother_sweeps       = 2;
+      data.aggregation_threshold = 0.02;
+      std::vector<std::vector<bool>> modes;
+      DoFTools::extract_constant_modes(dh, ComponentMask(), modes);
+      data.constant_modes = modes;
+      amg.initialize(K, data);
+    }
+
+    // The weight of the body, to measure the residual against.
+    double
+    body_load(const Body                              &body,
+              NodalState                              &s,
+              const std::function<void(NodalState &)> &compute_forces)
+    {
+      std::vector<double> zero_vx(s.n_nodes(), 0.);
+      double              weight = 0;
+      {
+        const auto vx0 = s.vx, vy0 = s.vy;
+        s.vx = zero_vx;
+        s.vy = zero_vx;
+        compute_forces(s);
+        // At the reference configuration the internal forces vanish for
+        // an unstressed body, so this is the external load.
+        for (unsigned int k = 0; k < body.n_nodes; ++k)
+          weight +=
+            std::hypot(s.fx[body.first_node + k], s.fy[body.first_node + k]);
+        s.vx = vx0;
+        s.vy = vy0;
+      }
+      return weight;
+    }
+  } // namespace
+
   GeostaticResult
   solve_geostatic(const Body                              &body,
                   NodalState                              &s,
@@ -32,148 +208,16 @@ namespace fdem
     const auto     &dh = body.dof_handler;
     const auto      n  = dh.n_dofs();
 
-    // Boundary constraints on the displacement increments.
     AffineConstraints<double> cm;
-    // Whether the held directions stop the three rigid motions of the
-    // body: the Gram matrix of the rigid modes (x, y, rotation about the
-    // centroid) restricted to the held directions must be regular.
-    double xc = 0, yc = 0;
-    for (unsigned int k = 0; k < body.n_nodes; ++k)
-      {
-        xc += s.X[body.first_node + k] / body.n_nodes;
-        yc += s.Y[body.first_node + k] / body.n_nodes;
-      }
-    double Lc = 0;
-    for (unsigned int k = 0; k < body.n_nodes; ++k)
-      Lc = std::max(Lc,
-                    std::hypot(s.X[body.first_node + k] - xc,
-                               s.Y[body.first_node + k] - yc));
-    Lc             = std::max(Lc, 1e-300);
-    double G[3][3] = {};
-    auto   held =
-      [&](const unsigned int node, const double dx_, const double dy_) {
-        const double r[3] = {
-          dx_, dy_, (-dx_ * (s.Y[node] - yc) + dy_ * (s.X[node] - xc)) / Lc};
-        for (unsigned int a = 0; a < 3; ++a)
-          for (unsigned int b = 0; b < 3; ++b)
-            G[a][b] += r[a] * r[b];
-      };
-    for (const auto &e : constraints.entries())
-      {
-        if (e.node < body.first_node ||
-            e.node >= body.first_node + body.n_nodes)
-          continue;
-        const unsigned int k  = e.node - body.first_node;
-        const auto         dx = body.node_dof_x[k], dy = body.node_dof_y[k];
-        if (e.kind == KinematicConstraints::Entry::fixed ||
-            (e.kind == KinematicConstraints::Entry::prescribed && e.holds_x()))
-          held(e.node, 1, 0);
-        if (e.kind == KinematicConstraints::Entry::fixed ||
-            (e.kind == KinematicConstraints::Entry::prescribed && e.holds_y()))
-          held(e.node, 0, 1);
-        if (e.kind == KinematicConstraints::Entry::normal)
-          held(e.node, e.nx, e.ny);
-        if (e.kind == KinematicConstraints::Entry::fixed)
-          {
-            cm.add_line(dx);
-            cm.add_line(dy);
-          }
-        else if (e.kind == KinematicConstraints::Entry::normal)
-          {
-            if (std::abs(e.nx) >= std::abs(e.ny))
-              {
-                cm.add_line(dx);
-                cm.add_entry(dx, dy, -e.ny / e.nx);
-              }
-            else
-              {
-                cm.add_line(dy);
-                cm.add_entry(dy, dx, -e.nx / e.ny);
-              }
-          }
-        else
-          {
-            if (e.holds_x())
-              cm.add_line(dx);
-            if (e.holds_y())
-              cm.add_line(dy);
-          }
-      }
-    cm.close();
-    {
-      const double det = G[0][0] * (G[1][1] * G[2][2] - G[1][2] * G[2][1]) -
-                         G[0][1] * (G[1][0] * G[2][2] - G[1][2] * G[2][0]) +
-                         G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
-      const double tr = G[0][0] + G[1][1] + G[2][2];
-      if (!(det > 1e-12 * tr * tr * tr))
-        return result; // a body free to move has no static solution
-    }
-
-    // Small-strain stiffness at the reference configuration.
-    DynamicSparsityPattern dsp(n);
-    DoFTools::make_sparsity_pattern(dh, dsp, cm, false);
+    if (!increment_constraints(body, s, constraints, cm))
+      return result;
     TrilinosWrappers::SparseMatrix K;
-    K.reinit(dsp);
-    const auto        &mat = body.parameters.material;
-    const double       mu = mat.lame_mu(), lambda = mat.lame_lambda();
-    FEValues<2>        fe_values(*body.mapping,
-                          *body.fe,
-                          *body.quadrature,
-                          update_gradients | update_JxW_values);
-    const unsigned int dpc = body.fe->n_dofs_per_cell();
-    FullMatrix<double> cell_matrix(dpc, dpc);
-    std::vector<types::global_dof_index> local(dpc);
-    const FEValuesExtractors::Vector     u(0);
-    for (const auto &cell : dh.active_cell_iterators())
-      {
-        fe_values.reinit(cell);
-        cell_matrix = 0;
-        for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
-          for (unsigned int i = 0; i < dpc; ++i)
-            {
-              const auto   ei = fe_values[u].symmetric_gradient(i, q);
-              const double di = fe_values[u].divergence(i, q);
-              for (unsigned int j = 0; j < dpc; ++j)
-                cell_matrix(i, j) +=
-                  (2 * mu * (ei * fe_values[u].symmetric_gradient(j, q)) +
-                   lambda * di * fe_values[u].divergence(j, q)) *
-                  fe_values.JxW(q);
-            }
-        cell->get_dof_indices(local);
-        cm.distribute_local_to_global(cell_matrix, local, K);
-      }
-    K.compress(VectorOperation::add);
-
-    TrilinosWrappers::PreconditionAMG                 amg;
-    TrilinosWrappers::PreconditionAMG::AdditionalData data;
-    data.elliptic              = true;
-    data.higher_order_elements = false;
-    data.smoother_sweeps       = 2;
-    data.aggregation_threshold = 0.02;
-    std::vector<std::vector<bool>> modes;
-    DoFTools::extract_constant_modes(dh, ComponentMask(), modes);
-    data.constant_modes = modes;
-    amg.initialize(K, data);
-
-    // The weight of the body, to measure the residual against.
-    std::vector<double> zero_vx(s.n_nodes(), 0.);
-    double              weight = 0;
-    {
-      const auto vx0 = s.vx, vy0 = s.vy;
-      s.vx = zero_vx;
-      s.vy = zero_vx;
-      compute_forces(s);
-      // At the reference configuration the internal forces vanish for
-      // an unstressed body, so this is the external load.
-      for (unsigned int k = 0; k < body.n_nodes; ++k)
-        weight +=
-          std::hypot(s.fx[body.first_node + k], s.fy[body.first_node + k]);
-      s.vx = vx0;
-      s.vy = vy0;
-    }
+    assemble_stiffness(body, cm, K);
+    TrilinosWrappers::PreconditionAMG amg;
+    set_up_amg(body, K, amg);
+    const double weight = body_load(body, s, compute_forces);
     if (weight == 0)
       return result;
-
     const IndexSet                all = complete_index_set(n);
     TrilinosWrappers::MPI::Vector rhs(all, MPI_COMM_SELF),
       sol(all, MPI_COMM_SELF);
