@@ -16,10 +16,13 @@
 # every step). Each scene is run from a copy of prm/ into its own folder per
 # binary, on one thread each, the two binaries side by side; the CSV series
 # (energy.csv first), the PVD collections and the VTU snapshots are compared
-# with cmp (deal.II's VTU/PVD files without their time-stamp comment). Exit code 0 if all are identical, 1 otherwise.
+# with cmp (deal.II's VTU/PVD files without their time-stamp comment).
+# RESTART=1 also runs NEW_FDEM to half the steps and continues it with
+# --restart, and compares its CSV files with the uninterrupted run's.
+# Exit code 0 if all are identical, 1 otherwise.
 set -uo pipefail
 if [ $# -lt 2 ]; then
-  sed -n '2,19p' "$0"
+  sed -n '2,21p' "$0"
   exit 2
 fi
 old=$(readlink -f "$1")
@@ -97,6 +100,32 @@ for scene in $scenes; do
   extra=$(cd "$b" && ls *.csv *.pvd *.vtu *.pvtu 2>/dev/null | sort |
             comm -13 <(cd "$a" && ls *.csv *.pvd *.vtu *.pvtu 2>/dev/null | sort) -)
   [ -n "$extra" ] && { echo "$scene: only the new binary wrote: $extra"; status=1; }
+  # The restart check: NEW_FDEM stopped by the step limit at half the
+  # steps and continued with --restart writes what its uninterrupted run
+  # wrote.
+  if [ -n "${RESTART:-}" ]; then
+    sed -e "s#set Output directory = $work/new#set Output directory = $work/restart#" \
+      -e "s#set Maximum number of steps = $steps#set Maximum number of steps = $((steps / 2))#" \
+      "$work/prm/check_${scene}_new.prm" >"$work/prm/check_${scene}_half.prm"
+    (cd "$work" && "$new" --threads 1 --overwrite "prm/check_${scene}_half.prm" \
+      >"$work/$scene.half.log" 2>&1 &&
+      "$new" --threads 1 --restart "restart/$name/checkpoint.h5" \
+        "prm/check_${scene}_new.prm" >>"$work/$scene.half.log" 2>&1)
+    rc_restart=$?
+    m=0
+    for f in $(cd "$b" && ls *.csv); do
+      if ! cmp -s "$b/$f" "$work/restart/$name/$f"; then
+        echo "$scene: restarted: $f differs from the uninterrupted run:" \
+          "$(cmp "$b/$f" "$work/restart/$name/$f" 2>&1 | head -n 1)"
+        status=1
+      else
+        m=$((m + 1))
+      fi
+    done
+    echo "$scene: stopped at $((steps / 2)) steps and restarted (exit" \
+      "$rc_restart): $m CSV files identical to the uninterrupted run"
+    [ "$rc_restart" = 0 ] || status=1
+  fi
   rows=$(($(wc -l <"$a/energy.csv") - 1))
   echo "$scene: $n files identical (energy.csv: $rows rows, last step" \
     "$(tail -n 1 "$a/energy.csv" | cut -d, -f2))"
