@@ -33,7 +33,7 @@ scenes=${SCENES:-planar_slide rockfall brazilian_disc}
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=${WORK:-$(mktemp -d /tmp/check_identical.XXXXXX)}
 mkdir -p "$work"
-cp -r "$root/prm" "$work/prm"
+cp -rL "$root/prm" "$work/prm"
 echo "check_identical: $steps steps (relaxation steps: ${relax:-as the scenes set them}) in $work"
 
 status=0
