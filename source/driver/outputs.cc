@@ -18,6 +18,18 @@ namespace fdem
 {
   using Records = std::vector<std::pair<double, std::string>>;
 
+  // A writer that writes with every CSV row or with every snapshot.
+  template <OutputWriter::When when_>
+  class OutputAt : public OutputWriter
+  {
+  public:
+    When
+    when() const override
+    {
+      return when_;
+    }
+  };
+
   namespace
   {
     // The PVD records of a writer in the checkpoint's /output/<name>.
@@ -34,14 +46,9 @@ namespace fdem
     }
 
     // energy.csv: the energy balance and the contributors' series.
-    class EnergyOutput : public OutputWriter
+    class EnergyOutput : public OutputAt<OutputWriter::When::series>
     {
     public:
-      When
-      when() const override
-      {
-        return When::series;
-      }
       void
       open(const Simulation::Impl &,
            const std::string &dir,
@@ -85,14 +92,9 @@ namespace fdem
   // fragments.csv and trajectories.csv, and the kinetic energy of the
   // moving mass of a run-out (the fracturable bodies, if any) for the
   // run control's stop.
-  class FragmentOutput : public OutputWriter
+  class FragmentOutput : public OutputAt<OutputWriter::When::series>
   {
   public:
-    When
-    when() const override
-    {
-      return When::series;
-    }
     void
     open(const Simulation::Impl &m,
          const std::string      &dir,
@@ -158,14 +160,9 @@ namespace fdem
   namespace
   {
     // walls.csv: the loads on the rigid walls.
-    class WallOutput : public OutputWriter
+    class WallOutput : public OutputAt<OutputWriter::When::series>
     {
     public:
-      When
-      when() const override
-      {
-        return When::series;
-      }
       void
       open(const Simulation::Impl &m,
            const std::string      &dir,
@@ -208,14 +205,9 @@ namespace fdem
     // 'Probes' points at the integer time level t_n between the two half
     // steps kept by the last step, v(t_n) = (v(n-1/2) + v(n+1/2))/2,
     // a(t_n) = (v(n+1/2) - v(n-1/2))/dt.
-    class ProbeOutput : public OutputWriter
+    class ProbeOutput : public OutputAt<OutputWriter::When::series>
     {
     public:
-      When
-      when() const override
-      {
-        return When::series;
-      }
       void
       open(const Simulation::Impl &m,
            const std::string      &dir,
@@ -273,14 +265,9 @@ namespace fdem
 
     // joints.csv: the contributors' joint values (slip and stresses of
     // each joint), once there are any.
-    class JointSeriesOutput : public OutputWriter
+    class JointSeriesOutput : public OutputAt<OutputWriter::When::series>
     {
     public:
-      When
-      when() const override
-      {
-        return When::series;
-      }
       void
       open(const Simulation::Impl &,
            const std::string &dir,
@@ -336,14 +323,9 @@ namespace fdem
     };
 
     // solution.pvd and its VTU/PVTU snapshots of the bodies.
-    class SnapshotOutput : public OutputWriter
+    class SnapshotOutput : public OutputAt<OutputWriter::When::snapshot>
     {
     public:
-      When
-      when() const override
-      {
-        return When::snapshot;
-      }
       void
       open(const Simulation::Impl &m,
            const std::string      &dir,
@@ -380,14 +362,9 @@ namespace fdem
     };
 
     // cracks.pvd and its VTU files of the broken interfaces.
-    class CrackOutput : public OutputWriter
+    class CrackOutput : public OutputAt<OutputWriter::When::snapshot>
     {
     public:
-      When
-      when() const override
-      {
-        return When::snapshot;
-      }
       void
       open(const Simulation::Impl &,
            const std::string &dir,
@@ -420,14 +397,9 @@ namespace fdem
 
     // joints.pvd and its VTU files of the joint points (slip, stresses),
     // beside the snapshots.
-    class JointPointOutput : public OutputWriter
+    class JointPointOutput : public OutputAt<OutputWriter::When::snapshot>
     {
     public:
-      When
-      when() const override
-      {
-        return When::snapshot;
-      }
       void
       open(const Simulation::Impl &,
            const std::string &folder,

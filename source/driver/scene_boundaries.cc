@@ -10,6 +10,16 @@
 
 namespace fdem
 {
+  std::vector<std::vector<unsigned int>>
+  nodes_at_vertices(const Body &body)
+  {
+    std::vector<std::vector<unsigned int>> at_vertex(
+      body.triangulation.n_vertices());
+    for (unsigned int k = 0; k < body.n_nodes; ++k)
+      at_vertex[body.node_vertex[k]].push_back(body.first_node + k);
+    return at_vertex;
+  }
+
   std::shared_ptr<const TimeHistory>
   Simulation::Impl::history(const TimeHistoryParameters &g,
                             const std::string           &where) const
@@ -118,10 +128,7 @@ namespace fdem
     std::map<unsigned int, std::vector<unsigned int>> at_point;
     for (const auto &b : bodies)
       {
-        std::vector<std::vector<unsigned int>> at_vertex(
-          b->triangulation.n_vertices());
-        for (unsigned int k = 0; k < b->n_nodes; ++k)
-          at_vertex[b->node_vertex[k]].push_back(b->first_node + k);
+        const auto at_vertex = nodes_at_vertices(*b);
         for (const auto &seg : line->cells)
           for (const unsigned int p : seg)
             if (b->point_vertex[p] != dealii::numbers::invalid_unsigned_int)
@@ -151,11 +158,7 @@ namespace fdem
     const auto *line = &region;
     for (const auto &b : bodies)
       {
-        // Nodes of this body at each vertex.
-        std::vector<std::vector<unsigned int>> at_vertex(
-          b->triangulation.n_vertices());
-        for (unsigned int k = 0; k < b->n_nodes; ++k)
-          at_vertex[b->node_vertex[k]].push_back(b->first_node + k);
+        const auto at_vertex = nodes_at_vertices(*b);
         for (const auto &seg : line->cells)
           {
             const unsigned int v0 = b->point_vertex[seg[0]];

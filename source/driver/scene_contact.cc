@@ -208,11 +208,8 @@ namespace fdem
             std::vector<unsigned int> on_line;
             for (const auto &b : bodies)
               {
-                std::vector<std::vector<unsigned int>> at_vertex(
-                  b->triangulation.n_vertices());
-                for (unsigned int k = 0; k < b->n_nodes; ++k)
-                  at_vertex[b->node_vertex[k]].push_back(b->first_node + k);
-                bool found = false;
+                const auto at_vertex = nodes_at_vertices(*b);
+                bool       found     = false;
                 for (const auto &seg : line->cells)
                   {
                     const unsigned int v0 = b->point_vertex[seg[0]];

@@ -32,6 +32,12 @@ namespace fdem
 {
   class RunOutputs;
 
+  // The nodes of a body at each vertex of its triangulation (several at a
+  // vertex of a fracturable body), in the order of the nodal arrays
+  // (scene_boundaries.cc).
+  std::vector<std::vector<unsigned int>>
+  nodes_at_vertices(const Body &body);
+
   // Contact group of each cell of a body: its fragment named by the
   // fragment's first cell (scene_contact.cc).
   std::vector<unsigned int>
