@@ -1,9 +1,9 @@
 #ifndef fdem_boundary_absorbing_boundary_h
 #define fdem_boundary_absorbing_boundary_h
 
-#include <fdem/boundary/time_history.h>
-#include <fdem/core/force_contributor.h>
+#include <fdem/base/force_contributor.h>
 #include <fdem/scene/mesh_reader.h>
+#include <fdem/scene/time_history.h>
 
 #include <memory>
 #include <string>
@@ -98,6 +98,10 @@ namespace fdem
     }
 
   private:
+    // The state of save() and load(), one list for both ways.
+    void
+    transfer(const CheckpointGroup &g, bool loading);
+
     // One entry per node and boundary (a corner node shared by two
     // boundaries has two).
     std::vector<NodalDamping> damping_;

@@ -1,9 +1,9 @@
-#ifndef fdem_core_simulation_h
-#define fdem_core_simulation_h
+#ifndef fdem_driver_simulation_h
+#define fdem_driver_simulation_h
 
-#include <fdem/core/errors.h>
-#include <fdem/core/force_contributor.h>
-#include <fdem/core/nodal_state.h>
+#include <fdem/base/errors.h>
+#include <fdem/base/force_contributor.h>
+#include <fdem/base/nodal_state.h>
 #include <fdem/scene/parameters.h>
 
 #include <array>
@@ -108,15 +108,17 @@ namespace fdem
     void
     reset_energy_balance();
 
-    // The contributors' probes (joint slip, ...), as written to
-    // probes.csv.
+    // The contributors' named values of their joints (slip and stresses
+    // of each joint, ForceContributor::probes()), as written to joints.csv.
+    // Not the 'Probes' points (their velocities go to probes.csv) nor the
+    // contributors' series() (columns of energy.csv).
     std::vector<std::pair<std::string, double>>
-    probes() const;
+    joint_values() const;
     // The contact contributor (search, joint points), for tests and tools.
     const PotentialContactForce &
     contact() const;
 
-    // Probes.
+    // Sizes and lookups of the scene.
     unsigned int
     n_cells() const;
     unsigned int
@@ -159,6 +161,12 @@ namespace fdem
   private:
     std::unique_ptr<Impl> impl;
   };
+
+  // The scene of a checkpoint: its stored parameters (every entry, as the
+  // run parsed them, include files resolved) read back against the stored
+  // folder of the scene file.
+  Parameters
+  checkpoint_parameters(const std::string &file);
 
   // Owns what a process needs around the library: MPI (for Trilinos) and
   // the thread count. Construct one in main().
