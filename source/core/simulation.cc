@@ -2053,21 +2053,4 @@ namespace fdem
     m.integrator.forget_level();
     m.initialized = true;
   }
-
-  struct Session::Impl
-  {
-    Impl(int &argc, char **&argv)
-        : mpi(argc, argv, 1)
-    {
-    }
-    dealii::Utilities::MPI::MPI_InitFinalize mpi;
-  };
-
-  Session::Session(int &argc, char **&argv, const unsigned int threads)
-      : impl(std::make_unique<Impl>(argc, argv))
-  {
-    dealii::MultithreadInfo::set_thread_limit(threads);
-  }
-
-  Session::~Session() = default;
 } // namespace fdem

@@ -12,6 +12,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <fdem/boundary/kinematic_constraints.h>
+#include <fdem/core/mpi_session.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/geostatic_solver.h>
 
@@ -28,6 +29,8 @@ namespace fdem
                   const std::function<void(NodalState &)> &compute_forces,
                   const double                             tolerance)
   {
+    // Trilinos' matrices and AMG need MPI (on MPI_COMM_SELF).
+    ensure_mpi();
     GeostaticResult result;
     const auto     &dh = body.dof_handler;
     const auto      n  = dh.n_dofs();
