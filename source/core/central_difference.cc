@@ -65,7 +65,7 @@ namespace fdem
       have_old = false;
     if (constraints)
       constraints->save_velocities(s);
-    const std::size_t nd = damped.size();
+    const std::size_t nd = nodal_damping ? damped.size() : 0;
     auto             &vm = damp_vm, &vf = damp_vf;
     vm.resize(2 * nd);
     vf.resize(2 * nd);
@@ -137,6 +137,24 @@ namespace fdem
     });
     if (constraints)
       constraints->apply(s, s.time + 0.5 * dt);
+    if (kinetic_damping)
+      {
+        // Summed in node order on one thread: the same for any thread
+        // count.
+        double       ke = 0;
+        const double *m = s.mass.data();
+        for (std::size_t i = 0; i < n; ++i)
+          ke += m[i] * (vx[i] * vx[i] + vy[i] * vy[i]);
+        if (ke < kinetic_last)
+          {
+            std::fill(s.vx.begin(), s.vx.end(), 0.);
+            std::fill(s.vy.begin(), s.vy.end(), 0.);
+            ke = 0;
+          }
+        kinetic_last = ke;
+      }
+    else
+      kinetic_last = 0;
     // Energy dissipated by each contributor's damping: the damping force
     // used, C (v- + v*)/2 with v* the damped update, working on the mean
     // of the two half-step velocities actually taken (they differ only at

@@ -933,7 +933,9 @@ namespace fdem
       return;
     // The model settles under its initial loads: prescribed velocities
     // held at zero and time-dependent loads (an incident wave) at t = 0.
-    integrator.local_damping = ip.relaxation_damping;
+    integrator.local_damping   = ip.relaxation_damping;
+    integrator.kinetic_damping = ip.relaxation_method == "kinetic";
+    integrator.nodal_damping   = false;
     constraints.set_at_rest(true);
     std::vector<double> rx, ry;
     double              rmax       = 0;
@@ -1005,7 +1007,9 @@ namespace fdem
                    "boundaries with static reactions then miss the "
                    "unbalanced load, and the model drifts through their "
                    "dashpots; allow more steps or a larger tolerance\n";
-    integrator.local_damping = 0;
+    integrator.local_damping   = 0;
+    integrator.kinetic_damping = false;
+    integrator.nodal_damping   = true;
     constraints.set_at_rest(false);
     std::fill(s.vx.begin(), s.vx.end(), 0.);
     std::fill(s.vy.begin(), s.vy.end(), 0.);

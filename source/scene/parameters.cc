@@ -682,10 +682,22 @@ namespace fdem
                       Bool(),
                       "Then settle all bodies by damped dynamic relaxation "
                       "(local non-viscous damping) before time zero.");
+    prm.declare_entry(
+      "Relaxation method",
+      "kinetic",
+      Selection("kinetic|local"),
+      "kinetic: kinetic damping (all velocities set to zero at each peak "
+      "of the total kinetic energy) with local damping of coefficient "
+      "'Relaxation damping' beside it; local: local non-viscous damping "
+      "alone (use 'Relaxation damping' = 0.8 then). On the planar slide "
+      "kinetic settles to 1e-5 in about 90,000 steps, local took more than "
+      "800,000 (doc/performance.md).");
     prm.declare_entry("Relaxation damping",
-                      "0.8",
+                      "0.3",
                       Double(0, 0.99),
-                      "Local damping coefficient of dynamic relaxation [-].");
+                      "Local damping coefficient of dynamic relaxation "
+                      "(Cundall: each node's unbalanced force reduced by "
+                      "this fraction of itself against its velocity) [-].");
     prm.declare_entry("Relaxation tolerance",
                       "1e-5",
                       Double(0),
@@ -711,6 +723,7 @@ namespace fdem
     prm.enter_subsection("Initial state");
     static_solve         = prm.get_bool("Static solve");
     dynamic_relaxation   = prm.get_bool("Dynamic relaxation");
+    relaxation_method    = prm.get("Relaxation method");
     relaxation_damping   = prm.get_double("Relaxation damping");
     relaxation_tolerance = prm.get_double("Relaxation tolerance");
     max_relaxation_steps = prm.get_integer("Maximum relaxation steps");

@@ -25,6 +25,17 @@ namespace fdem
     // Local non-viscous damping coefficient (Cundall): f -= alpha |f|
     // sign(v); used by dynamic relaxation only.
     double local_damping = 0;
+    // Whether the contributors' nodal dashpots (absorbing boundaries) act.
+    // Dynamic relaxation turns them off: they carry no static load, and a
+    // node held only by a dashpot along a free direction creeps to
+    // equilibrium at the rate (force) / (rho c A) instead of settling with
+    // the rest under local damping.
+    bool nodal_damping = true;
+    // Kinetic damping (Cundall 1976): the motion is left free, and all
+    // velocities are set to zero whenever the total kinetic energy has
+    // passed a peak, where the state is near the minimum of the potential
+    // energy along the motion. Used by dynamic relaxation.
+    bool kinetic_damping = false;
 
     // Collects the contributors' nodal damping (call after the
     // contributors are set up, before the first step).
@@ -105,6 +116,9 @@ namespace fdem
     std::vector<double> vx_old, vy_old, x_old, y_old;
     bool                have_old = false;
     bool                finite_  = true;
+    // Kinetic energy (times 2) of the last step's half-step velocities,
+    // for kinetic damping.
+    double kinetic_last = 0;
 
     // Damped nodes: the summed matrix per node and the contributors that
     // fed it, with their own parts (for the dissipation of each).
