@@ -936,6 +936,7 @@ namespace fdem
     integrator.local_damping   = ip.relaxation_damping;
     integrator.kinetic_damping = ip.relaxation_method == "kinetic";
     integrator.nodal_damping   = false;
+    contact.hold_tangential(true);
     constraints.set_at_rest(true);
     std::vector<double> rx, ry;
     double              rmax       = 0;
@@ -1010,6 +1011,7 @@ namespace fdem
     integrator.local_damping   = 0;
     integrator.kinetic_damping = false;
     integrator.nodal_damping   = true;
+    contact.hold_tangential(false);
     constraints.set_at_rest(false);
     std::fill(s.vx.begin(), s.vx.end(), 0.);
     std::fill(s.vy.begin(), s.vy.end(), 0.);

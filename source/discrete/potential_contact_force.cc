@@ -667,6 +667,11 @@ namespace fdem
                    tri_height[ci];
               Tmax = law.tan_friction * normal;
             }
+          // While the initial state settles the contacts stick: the
+          // gravity equilibrium forms with elastic joints, and the strength
+          // acts from time zero on.
+          if (hold_tangential_)
+            Tmax = std::numeric_limits<double>::max();
           const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
           // A change of stiffness (a new joint point length) rescales the
           // spring at constant elastic displacement.

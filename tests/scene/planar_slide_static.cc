@@ -1,9 +1,10 @@
 // Static check of the planar slide scene prm/planar_slide.prm (Lisjak &
 // Grasselli 2011, sec. 4.1) on a coarse mesh, gravity only: the limit
 // equilibrium critical friction angle of the block is the joint dip, 25 deg.
-// After dynamic relaxation the block stays on a joint of peak (= residual)
-// friction angle 26 deg (slip over 2 s below 5 mm) and slides at 24 deg
-// (slip over 1 s above 5 cm; a rigid block would slide 0.09 m). The block
+// After dynamic relaxation (joints held elastic) the block stays on a
+// joint of peak (= residual) friction angle 26 deg (it comes to rest after
+// a few mm of slip: below 0.5 mm in the last 0.5 s of 2 s) and slides at
+// 24 deg (slip over 1 s above 5 cm; a rigid block would slide 0.09 m). The block
 // area of the mesh matches the limit-equilibrium block within 1 %.
 #include <fdem/analysis/planar_block.h>
 #include <fdem/core/simulation.h>
@@ -81,16 +82,29 @@ main(int argc, char **argv)
                              fdem::analysis::planar_block(geometry).area,
                              0.01);
         }
+      // The initial state is the equilibrium with elastic (sticking)
+      // joints; at time zero the joint's friction acts. A block that can
+      // stand slips a few millimetres while the joint's shear stress
+      // redistributes, then comes to rest: its slip in the last quarter of
+      // the 2 s is below 0.5 mm (0.27 mm measured; 6.8 mm in all). One
+      // that cannot keeps accelerating (7.8 cm in 1 s; a rigid block on a
+      // plane would slide 9 cm).
       const double u0 = mean_slip(sim);
-      sim.advance(std::lround(T / sim.time_step()));
+      sim.advance(std::lround(0.75 * T / sim.time_step()));
+      const double u1 = mean_slip(sim);
+      sim.advance(std::lround(0.25 * T / sim.time_step()));
       const double      du   = mean_slip(sim) - u0;
       const std::string what = "phi_p = phi_r = " + fdem_test::Log::round(phi) +
-                               " deg: joint slip over " +
-                               fdem_test::Log::round(T) + " s [m]";
+                               " deg: joint slip ";
       if (stays)
-        log.check_below(what, du, 5e-3);
+        {
+          log.check_below(what + "from 1.5 to 2 s [m]",
+                          mean_slip(sim) - u1,
+                          5e-4);
+          log.check_below(what + "over 2 s [m]", du, 0.02);
+        }
       else
-        log.check_true(what + " above 5 cm", du > 0.05);
+        log.check_true(what + "over 1 s [m] above 5 cm", du > 0.05);
       log.check_below("phi = " + fdem_test::Log::round(phi) +
                         " deg: energy balance error",
                       sim.energy_balance_error(),

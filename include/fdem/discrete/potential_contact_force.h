@@ -93,6 +93,17 @@ namespace fdem
               unsigned int                                           owner_b,
               const std::set<std::pair<unsigned int, unsigned int>> &edges);
 
+    // Whether the tangential forces are held without a cap (no friction
+    // slip, no joint degradation): while the initial state settles, so
+    // that it is the elastic gravity equilibrium whatever the path of the
+    // relaxation, and a piece that cannot stand moves from time zero on
+    // (the practice of block codes: equilibrium with strong joints first).
+    void
+    hold_tangential(const bool hold)
+    {
+      hold_tangential_ = hold;
+    }
+
     std::string
     name() const override
     {
@@ -242,6 +253,7 @@ namespace fdem
     joint_points_vtu(const NodalState &s) const;
 
   private:
+    bool hold_tangential_ = false;
     struct Key
     {
       unsigned int  owner, cell;
