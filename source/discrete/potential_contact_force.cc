@@ -667,17 +667,17 @@ namespace fdem
                    tri_height[ci];
               Tmax = law.tan_friction * normal;
             }
-          // While the initial state settles the contacts stick: the
-          // gravity equilibrium forms with elastic joints, and the strength
-          // acts from time zero on.
-          if (hold_tangential_)
-            Tmax = std::numeric_limits<double>::max();
           const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
           // A change of stiffness (a new joint point length) rescales the
           // spring at constant elastic displacement.
           const double T0 = old.k > 0 ? old.T * kt / old.k : 0;
           const double Tt = T0 - kt * du;
           double       T  = Tt;
+          // While the initial state settles the contacts stick: the
+          // gravity equilibrium forms with elastic joints, and the strength
+          // acts from time zero on.
+          if (hold_tangential_)
+            Tmax = std::max(Tmax, std::abs(Tt));
           if (std::abs(Tt) > Tmax)
             {
               // Return mapping: the plastic slip is the excess of the trial
