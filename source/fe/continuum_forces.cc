@@ -13,6 +13,25 @@ namespace fdem
 {
   namespace
   {
+    // ln J for the neo-Hookean law. Rock strains are small, |J - 1| below
+    // 1e-3 nearly everywhere: there the series of ln(1 + e) to e^7 is
+    // exact to round-off (the first term left out is below 1.3e-22 of the
+    // result; J - 1 itself is exact) and several times cheaper than
+    // std::log, which took 9 % of the planar slide's step.
+    inline double
+    log_J(const double J)
+    {
+      const double e = J - 1;
+      if (std::abs(e) < 1e-3)
+        return e *
+               (1 -
+                e * (0.5 -
+                     e * (1. / 3 -
+                          e * (0.25 -
+                               e * (0.2 - e * (1. / 6 - e * (1. / 7)))))));
+      return std::log(J);
+    }
+
     // First Piola-Kirchhoff stress of the neo-Hookean law, plus, when eta is
     // non-zero, the viscous part J (2 eta D) F^-T. F = [a b; c d], Fd its
     // rate. Returns J; writes P and the viscous power per unit reference
@@ -36,7 +55,7 @@ namespace fdem
       const double J  = a * d - b * c;
       const double iJ = 1. / J;
       // F^-T = iJ [d -c; -b a]
-      const double s = (lambda * std::log(J) - mu) * iJ;
+      const double s = (lambda * log_J(J) - mu) * iJ;
       P[0]           = mu * a + s * d;
       P[1]           = mu * b - s * c;
       P[2]           = mu * c - s * b;
@@ -69,7 +88,7 @@ namespace fdem
                           const double lambda)
     {
       const double J  = a * d - b * c;
-      const double lj = std::log(J);
+      const double lj = log_J(J);
       return 0.5 * mu * (a * a + b * b + c * c + d * d - 2) - mu * lj +
              0.5 * lambda * lj * lj;
     }
@@ -552,7 +571,7 @@ namespace fdem
                 sig[0] += (P[0] * F[0] + P[1] * F[1]) / J;
                 sig[1] += (P[2] * F[2] + P[3] * F[3]) / J;
                 sig[2] += (P[0] * F[2] + P[1] * F[3]) / J;
-                sig[3] += blk.lambda * std::log(J) / J;
+                sig[3] += blk.lambda * log_J(J) / J;
               }
             for (auto &v : sig)
               v /= blk.n_q;
