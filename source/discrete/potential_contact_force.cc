@@ -205,7 +205,7 @@ namespace fdem
                   out.f[ot + j][0] += p * Ib[j] * nx;
                   out.f[ot + j][1] += p * Ib[j] * ny;
                 }
-              const double w  = p * std::hypot(nx, ny) * (I0 + I1);
+              const double w  = p * std::sqrt(nx * nx + ny * ny) * (I0 + I1);
               const double sb = I1 / (I0 + I1);
               Px += w * (X[a][0] + sb * (X[b][0] - X[a][0]));
               Py += w * (X[a][1] + sb * (X[b][1] - X[a][1]));
