@@ -629,7 +629,7 @@ namespace fdem
           pd.joint_point = jp;
           const Law &law = laws[tc.owner * n_owners + other];
           out.active_pairs += pf.size();
-          const double Nn = std::hypot(N[0], N[1]);
+          const double Nn = std::sqrt(N[0] * N[0] + N[1] * N[1]);
           const double nx = Nn > 0 ? N[0] / Nn : 0, ny = Nn > 0 ? N[1] / Nn : 0;
           const double tx = -ny, ty = nx;
 
