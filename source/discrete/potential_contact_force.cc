@@ -205,7 +205,7 @@ namespace fdem
                   out.f[ot + j][0] += p * Ib[j] * nx;
                   out.f[ot + j][1] += p * Ib[j] * ny;
                 }
-              const double w  = p * std::hypot(nx, ny) * (I0 + I1);
+              const double w  = p * std::sqrt(nx * nx + ny * ny) * (I0 + I1);
               const double sb = I1 / (I0 + I1);
               Px += w * (X[a][0] + sb * (X[b][0] - X[a][0]));
               Py += w * (X[a][1] + sb * (X[b][1] - X[a][1]));
@@ -629,7 +629,7 @@ namespace fdem
           pd.joint_point = jp;
           const Law &law = laws[tc.owner * n_owners + other];
           out.active_pairs += pf.size();
-          const double Nn = std::hypot(N[0], N[1]);
+          const double Nn = std::sqrt(N[0] * N[0] + N[1] * N[1]);
           const double nx = Nn > 0 ? N[0] / Nn : 0, ny = Nn > 0 ? N[1] / Nn : 0;
           const double tx = -ny, ty = nx;
 
@@ -673,6 +673,11 @@ namespace fdem
           const double T0 = old.k > 0 ? old.T * kt / old.k : 0;
           const double Tt = T0 - kt * du;
           double       T  = Tt;
+          // While the initial state settles the contacts stick: the
+          // gravity equilibrium forms with elastic joints, and the strength
+          // acts from time zero on.
+          if (hold_tangential_)
+            Tmax = std::max(Tmax, std::abs(Tt));
           if (std::abs(Tt) > Tmax)
             {
               // Return mapping: the plastic slip is the excess of the trial

@@ -11,6 +11,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
+#include <fdem/base/mpi_session.h>
 #include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/driver/geostatic_solver.h>
 #include <fdem/fe/body.h>
@@ -204,6 +205,8 @@ namespace fdem
                   const std::function<void(NodalState &)> &compute_forces,
                   const double                             tolerance)
   {
+    // Trilinos' matrices and AMG need MPI (on MPI_COMM_SELF).
+    ensure_mpi();
     GeostaticResult result;
     const auto     &dh = body.dof_handler;
     const auto      n  = dh.n_dofs();

@@ -243,7 +243,10 @@ namespace fdem
       return;
     // The model settles under its initial loads: prescribed velocities
     // held at zero and time-dependent loads (an incident wave) at t = 0.
-    integrator.local_damping = ip.relaxation_damping;
+    integrator.local_damping   = ip.relaxation_damping;
+    integrator.kinetic_damping = ip.relaxation_method == "kinetic";
+    integrator.nodal_damping   = false;
+    contact.hold_tangential(true);
     constraints.set_at_rest(true);
     std::vector<double> rx, ry;
     double              rmax       = 0;
@@ -290,7 +293,10 @@ namespace fdem
       std::fprintf(stderr, "\n");
     if (k == ip.max_relaxation_steps)
       warn_unsettled(*this, rmax / wmax, worst);
-    integrator.local_damping = 0;
+    integrator.local_damping   = 0;
+    integrator.kinetic_damping = false;
+    integrator.nodal_damping   = true;
+    contact.hold_tangential(false);
     constraints.set_at_rest(false);
     std::fill(s.vx.begin(), s.vx.end(), 0.);
     std::fill(s.vy.begin(), s.vy.end(), 0.);

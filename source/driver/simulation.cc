@@ -190,21 +190,4 @@ namespace fdem
   {
     return impl->output_directory() + "/checkpoint.h5";
   }
-
-  struct Session::Impl
-  {
-    Impl(int &argc, char **&argv)
-        : mpi(argc, argv, 1)
-    {
-    }
-    dealii::Utilities::MPI::MPI_InitFinalize mpi;
-  };
-
-  Session::Session(int &argc, char **&argv, const unsigned int threads)
-      : impl(std::make_unique<Impl>(argc, argv))
-  {
-    dealii::MultithreadInfo::set_thread_limit(threads);
-  }
-
-  Session::~Session() = default;
 } // namespace fdem
