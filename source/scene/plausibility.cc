@@ -86,5 +86,32 @@ namespace fdem
                      "J/m^2");
           }
       }
+
+    // Contact and joints: the entries their patterns leave open.
+    for (const auto &w : p.contact.walls)
+      if (w.youngs_modulus != 0)
+        in_range("subsection 'Rigid wall " + w.name + "': ",
+                 "Young modulus",
+                 w.youngs_modulus,
+                 1e3,
+                 1e13,
+                 "Pa (0 takes the body's)");
+    for (const auto &j : p.contact.joints)
+      {
+        const std::string where = "subsection 'Joint " + j.name + "': ";
+        in_range(
+          where, "Peak displacement", j.peak_displacement, 1e-9, 10, "m");
+        in_range(
+          where, "Tangential penalty", j.tangential_penalty, 1e3, 1e16, "Pa/m");
+        in_range(where, "Cohesion", j.cohesion, 0, 1e10, "Pa");
+        in_range(where, "Tensile strength", j.tensile_strength, 0, 1e10, "Pa");
+        // A joint that gains strength as it slips is not the law of eq. 4-5.
+        in_range(where,
+                 "Residual friction angle",
+                 j.residual_friction_angle,
+                 0,
+                 j.peak_friction_angle,
+                 "deg (at most the 'Peak friction angle')");
+      }
   }
 } // namespace fdem

@@ -154,6 +154,12 @@ main(int argc, char **argv)
            good_body + "subsection Rigid walls\n set Names = wall\nend\n"
                        "subsection Rigid wall wall\n"
                        " set Points = -1, 0; 4, 0\nend\n")},
+    {"rigid wall of Young modulus 1e20",
+     scene("rect.geo",
+           good_body + "subsection Rigid walls\n set Names = wall\nend\n"
+                       "subsection Rigid wall wall\n"
+                       " set Points = -1, 0; 4, 0\n"
+                       " set Young modulus = 1e20\nend\n")},
     {"probe 1000 km outside the mesh",
      scene("rect.geo",
            good_body + "subsection Probes\n set Names = far\n"
