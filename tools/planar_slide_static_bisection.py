@@ -41,7 +41,7 @@ subsection Output
   set Progress = false
 end
 """)
-    subprocess.run([fdem, prm], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([fdem, "--overwrite", prm], check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(work, f"static_{phi:.4f}", "joints.csv")) as f:
         rows = list(csv.DictReader(f))
     du = float(rows[-1]["joint mean slip"]) - float(rows[0]["joint mean slip"])
