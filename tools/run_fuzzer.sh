@@ -44,8 +44,8 @@ for t in $targets; do
     mesh)
       sources="source/scene/mesh_reader.cc source/scene/mesh_process.cc"
       max_len=8192 ;;
-    record) sources="source/boundary/time_history.cc" max_len=8192 ;;
-    checkpoint) sources="source/io/checkpoint.cc $parser" max_len=131072 ;;
+    record) sources="source/scene/time_history.cc source/base/warnings.cc" max_len=8192 ;;
+    checkpoint) sources="source/base/checkpoint.cc $parser" max_len=131072 ;;
     *) echo "run_fuzzer.sh: unknown target $t" >&2; exit 1 ;;
   esac
   dir=build-fuzz/$t
