@@ -382,6 +382,14 @@ namespace fdem
         ": header line 4 should read 'NPTS= <number of points>, DT= <time "
         "step> SEC' with NPTS >= 1 and DT > 0, but reads '" +
         trimmed(header[3]) + "'");
+    // A count beyond any record (1e8 points of 0.005 s are 6 days) is a
+    // damaged header; refused before the cast, which would be undefined
+    // for a count beyond the range of size_t (found by the record fuzzer).
+    if (npts_value > 1e8)
+      throw std::runtime_error(
+        file + ": header line 4 gives NPTS = " + trimmed(header[3]) +
+        ", more points than any record holds (at most 1e8): the header is "
+        "damaged");
     const auto npts = static_cast<std::size_t>(npts_value);
 
     const double        factor = scale * si_factor(units);
@@ -475,7 +483,9 @@ namespace fdem
     if (expression)
       return expression(t);
     const std::size_t n = values.size();
-    if (n == 0 || t < t0 || t > end_time())
+    // (Written so that a NaN time returns 0 too, before it reaches the
+    // index cast below.)
+    if (n == 0 || !(t >= t0 && t <= end_time()))
       return 0.0;
     if (n == 1)
       return values[0];
@@ -802,11 +812,13 @@ namespace fdem
                     .scaled(spec.scale * si_factor(units));
         if (acceleration)
           {
-            if (!(spec.sample_dt > 0.0) || !(spec.end_time > spec.sample_dt))
+            if (!(spec.sample_dt > 0.0) || !(spec.end_time > spec.sample_dt) ||
+                !(spec.end_time / spec.sample_dt <= 1e8))
               throw std::runtime_error(
                 "time history: an acceleration expression is sampled before "
                 "it is integrated, so it needs a sample interval > 0 and an "
-                "end time > the interval, but they are " +
+                "end time > the interval, with at most 1e8 samples, but they "
+                "are " +
                 number(spec.sample_dt) + " s and " + number(spec.end_time) +
                 " s");
             const auto n = static_cast<unsigned int>(std::floor(

@@ -348,6 +348,17 @@ main()
       "header without NPTS throws naming the file",
       throws_naming([] { fdem::TimeHistory::from_at2_file("bad_header.AT2"); },
                     {"bad_header.AT2", "NPTS="}));
+    {
+      // Found by the record fuzzer: a count beyond the range of size_t
+      // was cast (undefined behaviour) before it was checked.
+      std::ofstream at2("huge_npts.AT2");
+      at2 << "line 1\nline 2\nline 3\n"
+          << "27777777777777777777777777777777, .01\n.1 .2\n";
+    }
+    log.check_true(
+      "NPTS beyond any record throws naming the file",
+      throws_naming([] { fdem::TimeHistory::from_at2_file("huge_npts.AT2"); },
+                    {"huge_npts.AT2", "at most 1e8"}));
     log.check_true(
       "missing file throws naming it",
       throws_naming([] { fdem::TimeHistory::from_at2_file("no_such.AT2"); },
