@@ -45,7 +45,9 @@ for t in $targets; do
       sources="source/scene/mesh_reader.cc source/scene/mesh_process.cc"
       max_len=8192 ;;
     record) sources="source/scene/time_history.cc source/base/warnings.cc" max_len=8192 ;;
-    checkpoint) sources="source/base/checkpoint.cc $parser" max_len=131072 ;;
+    checkpoint)
+      sources="source/base/checkpoint.cc source/driver/checkpoint_parameters.cc $parser"
+      max_len=131072 ;;
     *) echo "run_fuzzer.sh: unknown target $t" >&2; exit 1 ;;
   esac
   dir=build-fuzz/$t

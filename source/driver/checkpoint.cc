@@ -192,19 +192,4 @@ namespace fdem
     m.integrator.forget_level();
     m.initialized = true;
   }
-
-  Parameters
-  checkpoint_parameters(const std::string &file)
-  {
-    const auto  f = CheckpointFile::open(file);
-    const auto  g = f.root().group("scene");
-    std::string text, base_dir, name;
-    g.read("parameters", text);
-    g.read("base directory", base_dir);
-    g.read("scene file", name);
-    return Parameters::from_string(text,
-                                   base_dir,
-                                   file + " (scene " + name + ")");
-  }
-
 } // namespace fdem
