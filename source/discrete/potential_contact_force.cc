@@ -1,5 +1,6 @@
 #include <fdem/base/checkpoint.h>
 #include <fdem/base/parallel.h>
+#include <fdem/discrete/contact_geometry.h>
 #include <fdem/discrete/potential_contact_force.h>
 
 #include <algorithm>
@@ -7,297 +8,17 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <sstream>
 
 namespace fdem
 {
-  namespace
-  {
-    inline double
-    cross(const double *o, const double *a, const double *b)
-    {
-      return (a[0] - o[0]) * (b[1] - o[1]) - (b[0] - o[0]) * (a[1] - o[1]);
-    }
-
-    // Barycentric coordinates of P in the counter-clockwise triangle T,
-    // clipped to [0, 1] (P is in the overlap of two triangles, so only
-    // round-off takes it outside).
-    inline void
-    barycentric(const double T[3][2], const double *P, double b[3])
-    {
-      const double area2 = cross(T[0], T[1], T[2]);
-      double       sum   = 0;
-      for (unsigned int j = 0; j < 3; ++j)
-        {
-          b[j] = std::max(0., cross(P, T[(j + 1) % 3], T[(j + 2) % 3]) / area2);
-          sum += b[j];
-        }
-      for (unsigned int j = 0; j < 3; ++j)
-        b[j] = sum > 0 ? b[j] / sum : 1. / 3;
-    }
-
-    // Along the contactor edge A + s (B - A), s in [0, 1], the potential of
-    // the target triangle T (counter-clockwise) is phi = 3 min_j b_j, b_j
-    // its barycentric coordinates, linear in s. Integrates phi (1 - s),
-    // phi s and phi b_j over the part of the edge inside T. phi is linear
-    // between the points where two b_j are equal, so Simpson's rule on those
-    // pieces is exact for the quadratic integrands.
-    bool
-    edge_integrals(const double *A,
-                   const double *B,
-                   const double  T[3][2],
-                   double       &I0,
-                   double       &I1,
-                   double        Ib[3])
-    {
-      const double area2 = cross(T[0], T[1], T[2]);
-      if (!(area2 > 0))
-        return false;
-      double bA[3], bB[3], d[3];
-      for (unsigned int j = 0; j < 3; ++j)
-        {
-          const unsigned int k = (j + 1) % 3, l = (j + 2) % 3;
-          bA[j] = cross(A, T[k], T[l]) / area2;
-          bB[j] = cross(B, T[k], T[l]) / area2;
-          d[j]  = bB[j] - bA[j];
-        }
-      double s0 = 0, s1 = 1;
-      for (unsigned int j = 0; j < 3; ++j)
-        if (d[j] == 0)
-          {
-            if (bA[j] < 0)
-              return false;
-          }
-        else
-          {
-            const double sc = -bA[j] / d[j];
-            if (d[j] > 0)
-              s0 = std::max(s0, sc);
-            else
-              s1 = std::min(s1, sc);
-          }
-      if (!(s1 > s0))
-        return false;
-      double       br[5];
-      unsigned int n = 0;
-      br[n++]        = s0;
-      for (unsigned int j = 0; j < 3; ++j)
-        for (unsigned int k = j + 1; k < 3; ++k)
-          {
-            const double den = d[j] - d[k];
-            if (den != 0)
-              {
-                const double sc = (bA[k] - bA[j]) / den;
-                if (sc > s0 && sc < s1)
-                  br[n++] = sc;
-              }
-          }
-      br[n++] = s1;
-      for (unsigned int i = 1; i < n; ++i)
-        for (unsigned int j = i; j > 0 && br[j] < br[j - 1]; --j)
-          std::swap(br[j], br[j - 1]);
-      I0 = I1 = Ib[0] = Ib[1] = Ib[2] = 0;
-      for (unsigned int q = 0; q + 1 < n; ++q)
-        {
-          const double sa = br[q], sb = br[q + 1];
-          if (!(sb > sa))
-            continue;
-          const double h     = (sb - sa) / 6;
-          const double sp[3] = {sa, 0.5 * (sa + sb), sb};
-          const double wp[3] = {h, 4 * h, h};
-          for (unsigned int r = 0; r < 3; ++r)
-            {
-              const double s = sp[r];
-              double       b[3];
-              for (unsigned int j = 0; j < 3; ++j)
-                b[j] = bA[j] + s * d[j];
-              const double phi = 3 * std::max(0., std::min({b[0], b[1], b[2]}));
-              const double w   = wp[r] * phi;
-              I0 += w * (1 - s);
-              I1 += w * s;
-              for (unsigned int j = 0; j < 3; ++j)
-                Ib[j] += w * b[j];
-            }
-        }
-      return I0 + I1 > 0;
-    }
-
-    // The normal force of one pair of triangles: the first three points are
-    // the contactor c, the last three the target t; each acts as contactor
-    // with its free edges in turn. f: forces on the six points; F: their sum
-    // on c; P: the force-weighted point of application; w: the total force
-    // magnitude sum.
-    struct PairForce
-    {
-      double       f[6][2];
-      double       F[2];
-      double       P[2];
-      double       w;
-      unsigned int target;
-      double       bc[3], bt[3];
-    };
-
-    // Whether the closed half-plane behind one edge of a triangle holds
-    // the other triangle whole: an edge normal of one of them separates
-    // them (separating axis theorem; for two convex polygons the edge
-    // normals suffice). Triangles that only touch are separated too: the
-    // potential of a triangle vanishes on its boundary, so their contact
-    // force is zero. X as in pair_force(), both counter-clockwise.
-    inline bool
-    separated(const double X[6][2])
-    {
-      for (unsigned int o = 0; o < 6; o += 3)
-        {
-          const unsigned int other = 3 - o;
-          for (unsigned int e = 0; e < 3; ++e)
-            {
-              const double *a  = X[o + e];
-              const double *b  = X[o + (e + 1) % 3];
-              const double  nx = b[1] - a[1], ny = a[0] - b[0]; // outward
-              const double  d   = nx * a[0] + ny * a[1];
-              bool          out = true;
-              for (unsigned int k = 0; k < 3; ++k)
-                out &= nx * X[other + k][0] + ny * X[other + k][1] >= d;
-              if (out)
-                return true;
-            }
-        }
-      return false;
-    }
-
-    bool
-    pair_force(const double        X[6][2],
-               const unsigned char free_c,
-               const unsigned char free_t,
-               const double        p,
-               PairForce          &out)
-    {
-      for (auto &f : out.f)
-        f[0] = f[1] = 0;
-      double wsum = 0, Px = 0, Py = 0;
-      for (unsigned int dir = 0; dir < 2; ++dir)
-        {
-          const unsigned int  oc   = dir ? 3 : 0;
-          const unsigned int  ot   = dir ? 0 : 3;
-          const unsigned char mask = dir ? free_t : free_c;
-          if (!mask)
-            continue;
-          const double T[3][2] = {{X[ot][0], X[ot][1]},
-                                  {X[ot + 1][0], X[ot + 1][1]},
-                                  {X[ot + 2][0], X[ot + 2][1]}};
-          for (unsigned int e = 0; e < 3; ++e)
-            {
-              if (!(mask & (1u << e)))
-                continue;
-              const unsigned int a = oc + e, b = oc + (e + 1) % 3;
-              double             I0, I1, Ib[3];
-              if (!edge_integrals(X[a], X[b], T, I0, I1, Ib))
-                continue;
-              // L n, n the outward normal of the counter-clockwise edge.
-              const double nx = X[b][1] - X[a][1];
-              const double ny = -(X[b][0] - X[a][0]);
-              out.f[a][0] -= p * I0 * nx;
-              out.f[a][1] -= p * I0 * ny;
-              out.f[b][0] -= p * I1 * nx;
-              out.f[b][1] -= p * I1 * ny;
-              for (unsigned int j = 0; j < 3; ++j)
-                {
-                  out.f[ot + j][0] += p * Ib[j] * nx;
-                  out.f[ot + j][1] += p * Ib[j] * ny;
-                }
-              const double w  = p * std::sqrt(nx * nx + ny * ny) * (I0 + I1);
-              const double sb = I1 / (I0 + I1);
-              Px += w * (X[a][0] + sb * (X[b][0] - X[a][0]));
-              Py += w * (X[a][1] + sb * (X[b][1] - X[a][1]));
-              wsum += w;
-            }
-        }
-      if (!(wsum > 0))
-        return false;
-      out.F[0] = out.f[0][0] + out.f[1][0] + out.f[2][0];
-      out.F[1] = out.f[0][1] + out.f[1][1] + out.f[2][1];
-      out.P[0] = Px / wsum;
-      out.P[1] = Py / wsum;
-      out.w    = wsum;
-      return true;
-    }
-
-    // Sutherland-Hodgman: the part of polygon `poly` inside the
-    // counter-clockwise triangle S.
-    std::vector<std::array<double, 2>>
-    clip(std::vector<std::array<double, 2>> poly, const double S[3][2])
-    {
-      for (unsigned int e = 0; e < 3 && !poly.empty(); ++e)
-        {
-          const double                      *a = S[e], *b = S[(e + 1) % 3];
-          std::vector<std::array<double, 2>> out;
-          for (std::size_t i = 0; i < poly.size(); ++i)
-            {
-              const auto  &P  = poly[i];
-              const auto  &Q  = poly[(i + 1) % poly.size()];
-              const double dp = cross(a, b, P.data());
-              const double dq = cross(a, b, Q.data());
-              if (dp >= 0)
-                out.push_back(P);
-              if ((dp >= 0) != (dq >= 0))
-                {
-                  const double r = dp / (dp - dq);
-                  out.push_back(
-                    {{P[0] + r * (Q[0] - P[0]), P[1] + r * (Q[1] - P[1])}});
-                }
-            }
-          poly = std::move(out);
-        }
-      return poly;
-    }
-
-    // Integral of the potential of T over the overlap of C and T: on the
-    // sub-triangle of T made of edge (T[i+1], T[i+2]) and the centroid,
-    // phi = 3 b_i is linear, so the integral is the clipped area times
-    // phi at the centroid of the clipped polygon.
-    double
-    overlap_potential(const double C[3][2], const double T[3][2])
-    {
-      const double G[2] = {(T[0][0] + T[1][0] + T[2][0]) / 3,
-                           (T[0][1] + T[1][1] + T[2][1]) / 3};
-      double       sum  = 0;
-      for (unsigned int i = 0; i < 3; ++i)
-        {
-          const unsigned int k = (i + 1) % 3, l = (i + 2) % 3;
-          const double       S[3][2] = {{T[k][0], T[k][1]},
-                                        {T[l][0], T[l][1]},
-                                        {G[0], G[1]}};
-          const auto         poly    = clip({{{C[0][0], C[0][1]}},
-                                             {{C[1][0], C[1][1]}},
-                                             {{C[2][0], C[2][1]}}},
-                                 S);
-          if (poly.size() < 3)
-            continue;
-          double a = 0, cx = 0, cy = 0;
-          for (std::size_t j = 1; j + 1 < poly.size(); ++j)
-            {
-              const double t =
-                0.5 * cross(poly[0].data(), poly[j].data(), poly[j + 1].data());
-              a += t;
-              cx += t * (poly[0][0] + poly[j][0] + poly[j + 1][0]) / 3;
-              cy += t * (poly[0][1] + poly[j][1] + poly[j + 1][1]) / 3;
-            }
-          if (!(a > 0))
-            continue;
-          const double P[2] = {cx / a, cy / a};
-          sum += a * 3 *
-                 std::max(0., cross(P, T[k], T[l]) / cross(T[0], T[1], T[2]));
-        }
-      return sum;
-    }
-  } // namespace
+  using namespace contact_geometry;
 
   void
   PotentialContactForce::set_n_owners(const unsigned int n)
   {
     n_owners = n;
     laws.assign(n * n, Law());
-    wall_loads_.assign(n, WallLoad());
+    walls_.set_n_owners(n);
   }
 
   void
@@ -470,9 +191,9 @@ namespace fdem
   {
     const auto t0 = std::chrono::steady_clock::now();
     prepare_triangles(s);
-    if (!bonds_built)
-      build_bonds(s);
-    add_bond_forces(s);
+    if (!bonds_.built())
+      bonds_.build(s, search_.triangles(), joints);
+    bonds_.add_forces(s, joints);
     if (search_.update(s) || keys_for != search_.n_rebuilds())
       rebuild_keys();
     const auto t1 = std::chrono::steady_clock::now();
@@ -751,12 +472,10 @@ namespace fdem
     parallel::for_range(keys.size(), contacts, parallel::contact_chunk_size);
 
     double *fx = s.fx.data(), *fy = s.fy.data();
-    wall_adds.clear();
+    walls_.clear_step();
     for (auto &c : contact_chunks)
       {
-        wall_adds.insert(wall_adds.end(),
-                         c.wall_adds.begin(),
-                         c.wall_adds.end());
+        walls_.append(c.wall_adds);
         if (c.overlap.a > largest_overlap_.a)
           largest_overlap_ = c.overlap;
         for (const auto &a : c.adds)
@@ -865,114 +584,8 @@ namespace fdem
       dissipated_impact +=
         0.5 * (r.gx * s.vx[r.node] + r.gy * s.vy[r.node] + r.power_old) *
         last_dt;
-    // The wall takes the opposite of its contacts' forces on the bodies,
-    // and the work they do on the bodies with the new half-step velocities.
-    for (auto &w : wall_loads_)
-      w.fx = w.fy = 0;
-    for (const auto &a : wall_adds)
-      {
-        auto &w = wall_loads_[a.wall];
-        w.fx -= a.gx;
-        w.fy -= a.gy;
-        w.energy -= 0.5 *
-                    (a.gx * s.vx[a.node] + a.gy * s.vy[a.node] + a.power_old) *
-                    last_dt;
-      }
-    for (auto &w : wall_loads_)
-      {
-        w.impulse_x += w.fx * last_dt;
-        w.impulse_y += w.fy * last_dt;
-        w.peak_force = std::max(w.peak_force, std::hypot(w.fx, w.fy));
-      }
-    // A bond whose tensile stress reached the strength breaks; its elastic
-    // energy is released.
-    for (auto &bd : bonds)
-      if (bd.intact)
-        {
-          const auto  &law = joints[bd.joint].law;
-          const double o   = (s.x[bd.b] - s.x[bd.a]) * bd.n[0] +
-                           (s.y[bd.b] - s.y[bd.a]) * bd.n[1];
-          if (law.tangential_penalty * o >= law.tensile_strength)
-            {
-              bd.intact = false;
-              dissipated_joint +=
-                0.5 * law.tangential_penalty * bd.length * o * o;
-            }
-        }
-  }
-
-  void
-  PotentialContactForce::build_bonds(const NodalState &s)
-  {
-    bonds_built = true;
-    // Nodes of each joint's second side by reference position.
-    std::map<std::pair<double, double>, unsigned int> node_at;
-    for (const auto &t : search_.triangles())
-      for (const unsigned int p : t.point)
-        if (p < s.n_nodes())
-          for (const auto &J : joints)
-            if (J.law.tensile_strength > 0 && s.body[p] == J.owner_b)
-              node_at[{s.X[p], s.Y[p]}] = p;
-    std::map<std::pair<unsigned int, unsigned int>, unsigned int> index;
-    for (const auto &t : search_.triangles())
-      for (unsigned int e = 0; e < 3; ++e)
-        {
-          if (t.rigid || !(t.free_edges & (1u << e)))
-            continue;
-          const unsigned int a = t.point[e], b = t.point[(e + 1) % 3];
-          for (unsigned int j = 0; j < joints.size(); ++j)
-            {
-              const auto &J = joints[j];
-              if (J.law.tensile_strength <= 0 || t.owner != J.owner_a ||
-                  !(J.edges.count({a, b}) || J.edges.count({b, a})))
-                continue;
-              const double dx = s.X[b] - s.X[a], dy = s.Y[b] - s.Y[a];
-              const double L = std::hypot(dx, dy);
-              for (const unsigned int p : {a, b})
-                {
-                  const auto it = node_at.find({s.X[p], s.Y[p]});
-                  if (it == node_at.end())
-                    continue;
-                  const auto key = std::make_pair(p, it->second);
-                  auto       pos = index.find(key);
-                  if (pos == index.end())
-                    {
-                      pos = index.emplace(key, bonds.size()).first;
-                      bonds.push_back({j, p, it->second, 0, {0, 0}, true});
-                    }
-                  auto &bd = bonds[pos->second];
-                  bd.length += 0.5 * L;
-                  bd.n[0] += 0.5 * dy;
-                  bd.n[1] -= 0.5 * dx;
-                }
-            }
-        }
-    for (auto &bd : bonds)
-      {
-        const double l = std::hypot(bd.n[0], bd.n[1]);
-        bd.n[0] /= l;
-        bd.n[1] /= l;
-      }
-  }
-
-  void
-  PotentialContactForce::add_bond_forces(NodalState &s)
-  {
-    for (const auto &bd : bonds)
-      {
-        if (!bd.intact)
-          continue;
-        const double o =
-          (s.x[bd.b] - s.x[bd.a]) * bd.n[0] + (s.y[bd.b] - s.y[bd.a]) * bd.n[1];
-        if (o <= 0)
-          continue;
-        const double F =
-          joints[bd.joint].law.tangential_penalty * bd.length * o;
-        s.fx[bd.a] += F * bd.n[0];
-        s.fy[bd.a] += F * bd.n[1];
-        s.fx[bd.b] -= F * bd.n[0];
-        s.fy[bd.b] -= F * bd.n[1];
-      }
+    walls_.end_step(s, last_dt);
+    bonds_.end_step(s, joints, dissipated_joint);
   }
 
   void
@@ -1003,15 +616,7 @@ namespace fdem
     for (const auto &h : history)
       if (h.k > 0)
         Et += 0.5 * h.T * h.T / h.k;
-    for (const auto &bd : bonds)
-      if (bd.intact)
-        {
-          const double o = (s.x[bd.b] - s.x[bd.a]) * bd.n[0] +
-                           (s.y[bd.b] - s.y[bd.a]) * bd.n[1];
-          if (o > 0)
-            En +=
-              0.5 * joints[bd.joint].law.tangential_penalty * bd.length * o * o;
-        }
+    bonds_.add_energy(s, joints, En);
     terms.push_back({"contact normal", En, EnergyTerm::stored});
     terms.push_back({"contact tangential", Et, EnergyTerm::stored});
     terms.push_back({"friction", dissipated_friction, EnergyTerm::dissipated});
@@ -1096,56 +701,6 @@ namespace fdem
     return lambda;
   }
 
-  std::string
-  PotentialContactForce::joint_points_vtu(const NodalState &s) const
-  {
-    const unsigned int n = joint_points_.size();
-    std::ostringstream out;
-    out.precision(9);
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
-           "version=\"0.1\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
-        << n << "\" NumberOfCells=\"" << n << "\">\n<Points>\n"
-        << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-           "format=\"ascii\">\n";
-    for (const auto &jp : joint_points_)
-      out << 0.5 * (s.x[jp.a] + s.x[jp.b]) << " "
-          << 0.5 * (s.y[jp.a] + s.y[jp.b]) << " 0\n";
-    out << "</DataArray>\n</Points>\n<Cells>\n"
-        << "<DataArray type=\"Int32\" Name=\"connectivity\" "
-           "format=\"ascii\">\n";
-    for (unsigned int i = 0; i < n; ++i)
-      out << i << "\n";
-    out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" "
-           "format=\"ascii\">\n";
-    for (unsigned int i = 0; i < n; ++i)
-      out << i + 1 << "\n";
-    out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-           "format=\"ascii\">\n";
-    for (unsigned int i = 0; i < n; ++i)
-      out << "1\n";
-    out << "</DataArray>\n</Cells>\n<PointData>\n";
-    auto field = [&](const std::string &name, auto value) {
-      out << "<DataArray type=\"Float64\" Name=\"" << name
-          << "\" format=\"ascii\">\n";
-      for (const auto &jp : joint_points_)
-        out << value(jp) << "\n";
-      out << "</DataArray>\n";
-    };
-    field("joint", [](const JointPoint &jp) { return double(jp.joint); });
-    field("shear_displacement",
-          [this](const JointPoint &jp) { return joint_displacement(jp); });
-    field("shear_stress", [](const JointPoint &jp) {
-      return jp.in_contact ? std::abs(jp.shear) / jp.length : 0.;
-    });
-    field("normal_stress", [](const JointPoint &jp) {
-      return jp.in_contact ? jp.normal / jp.length : 0.;
-    });
-    field("in_contact",
-          [](const JointPoint &jp) { return jp.in_contact ? 1. : 0.; });
-    out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-    return out.str();
-  }
-
   void
   PotentialContactForce::probes(
     const NodalState &,
@@ -1175,135 +730,5 @@ namespace fdem
         out.emplace_back(nm + " shear stress", L > 0 ? T / L : 0.);
         out.emplace_back(nm + " normal stress", L > 0 ? N / L : 0.);
       }
-  }
-
-  void
-  PotentialContactForce::save(const CheckpointGroup &g) const
-  {
-    search_.save(g.group("search"));
-    write_member(g, "key_owner", keys, &Key::owner);
-    write_member(g, "key_cell", keys, &Key::cell);
-    write_member(g, "key_group", keys, &Key::group);
-    g.write("key_begin", key_begin);
-    write_member(g, "history_T", history, &History::T);
-    write_member(g, "history_a_max", history, &History::a_max);
-    write_member(g, "history_k", history, &History::k);
-    const auto &jp = joint_points_;
-    write_member(g, "joint_point_joint", jp, &JointPoint::joint);
-    write_member(g, "joint_point_owner", jp, &JointPoint::owner);
-    write_member(g, "joint_point_cell", jp, &JointPoint::cell);
-    write_member(g, "joint_point_a", jp, &JointPoint::a);
-    write_member(g, "joint_point_b", jp, &JointPoint::b);
-    write_member(g, "joint_point_length", jp, &JointPoint::length);
-    write_member(g, "joint_point_slip", jp, &JointPoint::slip);
-    write_member(g, "joint_point_shear", jp, &JointPoint::shear);
-    write_member(g, "joint_point_normal", jp, &JointPoint::normal);
-    write_member(g, "joint_point_in_contact", jp, &JointPoint::in_contact);
-    write_member(g, "joint_point_touched", jp, &JointPoint::touched);
-    g.write("bonds_built", static_cast<unsigned long>(bonds_built));
-    write_member(g, "bond_joint", bonds, &JointBond::joint);
-    write_member(g, "bond_a", bonds, &JointBond::a);
-    write_member(g, "bond_b", bonds, &JointBond::b);
-    write_member(g, "bond_length", bonds, &JointBond::length);
-    write_member(g, "bond_intact", bonds, &JointBond::intact);
-    std::vector<double> normals;
-    for (const auto &b : bonds)
-      normals.insert(normals.end(), {b.n[0], b.n[1]});
-    g.write("bond_normal", normals);
-    g.write("dissipated_friction", dissipated_friction);
-    g.write("dissipated_impact", dissipated_impact);
-    g.write("dissipated_joint", dissipated_joint);
-    rigid_damping.save(g.group("rigid_body_damping"));
-    const auto &o = largest_overlap_;
-    g.write(
-      "largest_overlap",
-      std::vector<double>{o.a, double(o.owner), double(o.other), o.x, o.y});
-    const auto &w = wall_loads_;
-    write_member(g, "wall_fx", w, &WallLoad::fx);
-    write_member(g, "wall_fy", w, &WallLoad::fy);
-    write_member(g, "wall_impulse_x", w, &WallLoad::impulse_x);
-    write_member(g, "wall_impulse_y", w, &WallLoad::impulse_y);
-    write_member(g, "wall_energy", w, &WallLoad::energy);
-    write_member(g, "wall_peak_force", w, &WallLoad::peak_force);
-  }
-
-  void
-  PotentialContactForce::load(const CheckpointGroup &g)
-  {
-    search_.load(g.group("search"));
-    read_member(g, "key_owner", keys, &Key::owner);
-    read_member(g, "key_cell", keys, &Key::cell);
-    read_member(g, "key_group", keys, &Key::group);
-    g.read("key_begin", key_begin);
-    read_member(g, "history_T", history, &History::T);
-    read_member(g, "history_a_max", history, &History::a_max);
-    read_member(g, "history_k", history, &History::k);
-    auto &jp = joint_points_;
-    read_member(g, "joint_point_joint", jp, &JointPoint::joint);
-    read_member(g, "joint_point_owner", jp, &JointPoint::owner);
-    read_member(g, "joint_point_cell", jp, &JointPoint::cell);
-    read_member(g, "joint_point_a", jp, &JointPoint::a);
-    read_member(g, "joint_point_b", jp, &JointPoint::b);
-    read_member(g, "joint_point_length", jp, &JointPoint::length);
-    read_member(g, "joint_point_slip", jp, &JointPoint::slip);
-    read_member(g, "joint_point_shear", jp, &JointPoint::shear);
-    read_member(g, "joint_point_normal", jp, &JointPoint::normal);
-    read_member(g, "joint_point_in_contact", jp, &JointPoint::in_contact);
-    read_member(g, "joint_point_touched", jp, &JointPoint::touched);
-    g.read("bonds_built", bonds_built);
-    read_member(g, "bond_joint", bonds, &JointBond::joint);
-    read_member(g, "bond_a", bonds, &JointBond::a);
-    read_member(g, "bond_b", bonds, &JointBond::b);
-    read_member(g, "bond_length", bonds, &JointBond::length);
-    read_member(g, "bond_intact", bonds, &JointBond::intact);
-    std::vector<double> normals;
-    g.read("bond_normal", normals);
-    if (normals.size() != 2 * bonds.size() || history.size() != keys.size() ||
-        key_begin.size() != (keys.empty() ? key_begin.size() : keys.size() + 1))
-      throw InputError(g.file() + ": bad contact state in the checkpoint");
-    for (std::size_t k = 0; k < bonds.size(); ++k)
-      {
-        bonds[k].n[0] = normals[2 * k];
-        bonds[k].n[1] = normals[2 * k + 1];
-      }
-    for (const auto &p : jp)
-      if (p.joint >= joints.size())
-        throw InputError(g.file() + ": the checkpoint has joints that the "
-                                    "scene does not have");
-    g.read("dissipated_friction", dissipated_friction);
-    g.read("dissipated_impact", dissipated_impact);
-    g.read("dissipated_joint", dissipated_joint);
-    rigid_damping.load(g.group("rigid_body_damping"));
-    std::vector<double> o;
-    g.read("largest_overlap", o);
-    if (o.size() == 5)
-      largest_overlap_ = {o[0], unsigned(o[1]), unsigned(o[2]), o[3], o[4]};
-    const std::size_t n_walls = wall_loads_.size();
-    auto             &w       = wall_loads_;
-    read_member(g, "wall_fx", w, &WallLoad::fx);
-    read_member(g, "wall_fy", w, &WallLoad::fy);
-    read_member(g, "wall_impulse_x", w, &WallLoad::impulse_x);
-    read_member(g, "wall_impulse_y", w, &WallLoad::impulse_y);
-    read_member(g, "wall_energy", w, &WallLoad::energy);
-    read_member(g, "wall_peak_force", w, &WallLoad::peak_force);
-    if (w.size() != n_walls)
-      throw InputError(g.file() + ": the checkpoint has the loads of " +
-                       std::to_string(w.size()) + " owners, the scene " +
-                       std::to_string(n_walls));
-    // Per-triangle arrays and the contact keys follow from the restored
-    // search at the next step (the keys come out as saved, with their
-    // histories).
-    prepared_for = static_cast<unsigned long>(-1);
-    keys_for     = static_cast<unsigned long>(-1);
-    // The contactor triangle of each key, from the restored candidates.
-    const auto &cands = search_.candidates();
-    key_tri.resize(keys.size());
-    for (std::size_t k = 0; k < keys.size(); ++k)
-      {
-        if (key_begin[k] >= cands.size())
-          throw InputError(g.file() + ": bad contact keys in the checkpoint");
-        key_tri[k] = cands[key_begin[k]].first;
-      }
-    pending.assign(keys.size(), Pending());
   }
 } // namespace fdem

@@ -3,6 +3,7 @@
 #include <fdem/io/crack_writer.h>
 #include <fdem/io/energy_log.h>
 #include <fdem/io/fragment_logs.h>
+#include <fdem/io/joint_points_vtu.h>
 #include <fdem/io/output_file.h>
 #include <fdem/io/snapshot_writer.h>
 #include <fdem/io/wall_log.h>
@@ -420,7 +421,7 @@ namespace fdem
           "joints_" + dealii::Utilities::int_to_string(records.size(), 4) +
           ".vtu";
         write_file_atomically(dir + "/" + name,
-                              m.contact.joint_points_vtu(m.s));
+                              joint_points_vtu(m.contact, m.s));
         records.emplace_back(m.s.time, name);
         write_pvd_atomically(dir + "/joints.pvd", records);
       }

@@ -3,8 +3,10 @@
 
 #include <fdem/base/force_contributor.h>
 #include <fdem/discrete/contact_search.h>
+#include <fdem/discrete/joint_bonds.h>
 #include <fdem/discrete/joint_shear_law.h>
 #include <fdem/discrete/rigid_body_contact_damping.h>
+#include <fdem/discrete/wall_loads.h>
 
 #include <array>
 #include <cstdint>
@@ -179,32 +181,17 @@ namespace fdem
       return seconds_search;
     }
 
-    // What a rigid wall receives from the bodies in contact with it: the
-    // force of the last step [N/m], its impulse since the start [N s/m] and
-    // the work the bodies have done on it [J/m] (the energy their contacts
-    // with it took: elastic while pressed, then what the impact law and
-    // friction dissipated), and the largest force magnitude so far.
-    struct WallLoad
-    {
-      double fx = 0, fy = 0;
-      double impulse_x = 0, impulse_y = 0;
-      double energy     = 0;
-      double peak_force = 0;
-    };
+    // What a rigid wall receives from the bodies in contact with it
+    // (discrete/wall_loads.h).
+    using WallLoad = fdem::WallLoad;
     // Per owner (only walls, owners of rigid triangles, are filled).
     const std::vector<WallLoad> &
     wall_loads() const
     {
-      return wall_loads_;
+      return walls_.loads();
     }
 
-    struct JointState
-    {
-      std::string                                     name;
-      JointShearLaw                                   law;
-      unsigned int                                    owner_a, owner_b;
-      std::set<std::pair<unsigned int, unsigned int>> edges;
-    };
+    using JointState = ContactJoint;
     // Per joint point: its joint, contact length, accumulated plastic slip,
     // and the last tangential and normal force.
     struct JointPoint
@@ -224,33 +211,16 @@ namespace fdem
       return joint_points_;
     }
 
-    // Bonds of joints with a tensile strength: a node of the first side
-    // and the node of the second side at the same reference point, its
-    // share L of the joint's length and the joint's normal n (from the
-    // first side to the second). An intact bond pulls the two nodes
-    // together with p_t L o when they open by o = (x_b - x_a).n > 0, and
-    // breaks for good when p_t o reaches the tensile strength.
-    struct JointBond
-    {
-      unsigned int joint, a, b;
-      double       length;
-      double       n[2];
-      bool         intact = true;
-    };
+    // Bonds of joints with a tensile strength (discrete/joint_bonds.h).
+    using JointBond = fdem::JointBond;
     const std::vector<JointBond> &
     joint_bonds() const
     {
-      return bonds;
+      return bonds_.bonds();
     }
     // Shear displacement u = slip + |T| / k_t of a joint point [m].
     double
     joint_displacement(const JointPoint &jp) const;
-
-    // The joint points as a VTK unstructured grid (ASCII VTU): one vertex
-    // at the middle of each joint edge, with its joint, shear displacement
-    // [m], shear and normal stress [Pa] and whether it is in contact.
-    std::string
-    joint_points_vtu(const NodalState &s) const;
 
   private:
     bool hold_tangential_ = false;
@@ -299,12 +269,7 @@ namespace fdem
     std::vector<Law>        laws; // n_owners^2
     std::vector<JointState> joints;
     std::vector<JointPoint> joint_points_;
-    std::vector<JointBond>  bonds;
-    bool                    bonds_built = false;
-    void
-    build_bonds(const NodalState &s);
-    void
-    add_bond_forces(NodalState &s);
+    JointBonds              bonds_;
 
     // Per contact triangle (aligned with search_.triangles()).
     std::vector<double> tri_length, tri_height;
@@ -345,15 +310,10 @@ namespace fdem
       unsigned int node;
       double       gx, gy;
     };
-    struct WallAdd
-    {
-      unsigned int node, wall;
-      double       gx, gy;
-      double       power_old;
-    };
-    // Forces of wall contacts on body nodes this step.
-    std::vector<WallAdd>  wall_adds;
-    std::vector<WallLoad> wall_loads_;
+    using WallAdd = WallLoads::Add;
+    // Forces of wall contacts on body nodes this step, and the walls'
+    // loads.
+    WallLoads walls_;
     struct ContactChunk
     {
       std::vector<NodalAdd>                        adds;

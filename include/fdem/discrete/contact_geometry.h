@@ -1,0 +1,303 @@
+#ifndef fdem_discrete_contact_geometry_h
+#define fdem_discrete_contact_geometry_h
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace fdem
+{
+  // The narrow phase of the potential contact force of Munjiza & Andrews
+  // (2000) (Munjiza 2004, ch. 2) for one pair of triangles: barycentric
+  // coordinates, the exact integrals of the potential phi = 3 min(b_j)
+  // along a contactor edge, the separating-axis test, the pair's nodal
+  // forces, and the potential's integral over the overlap (its energy).
+  // Inline: the contact kernel (PotentialContactForce::add_forces) calls
+  // them once per candidate pair and must have them inlined; GCC inlines
+  // a function called once without regard to its size only if it is
+  // local to the translation unit, so the two large ones say so.
+  namespace contact_geometry
+  {
+    inline double
+    cross(const double *o, const double *a, const double *b)
+    {
+      return (a[0] - o[0]) * (b[1] - o[1]) - (b[0] - o[0]) * (a[1] - o[1]);
+    }
+
+    // Barycentric coordinates of P in the counter-clockwise triangle T,
+    // clipped to [0, 1] (P is in the overlap of two triangles, so only
+    // round-off takes it outside).
+    inline void
+    barycentric(const double T[3][2], const double *P, double b[3])
+    {
+      const double area2 = cross(T[0], T[1], T[2]);
+      double       sum   = 0;
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          b[j] = std::max(0., cross(P, T[(j + 1) % 3], T[(j + 2) % 3]) / area2);
+          sum += b[j];
+        }
+      for (unsigned int j = 0; j < 3; ++j)
+        b[j] = sum > 0 ? b[j] / sum : 1. / 3;
+    }
+
+    // Along the contactor edge A + s (B - A), s in [0, 1], the potential of
+    // the target triangle T (counter-clockwise) is phi = 3 min_j b_j, b_j
+    // its barycentric coordinates, linear in s. Integrates phi (1 - s),
+    // phi s and phi b_j over the part of the edge inside T. phi is linear
+    // between the points where two b_j are equal, so Simpson's rule on those
+    // pieces is exact for the quadratic integrands.
+    [[gnu::always_inline]] inline bool
+    edge_integrals(const double *A,
+                   const double *B,
+                   const double  T[3][2],
+                   double       &I0,
+                   double       &I1,
+                   double        Ib[3])
+    {
+      const double area2 = cross(T[0], T[1], T[2]);
+      if (!(area2 > 0))
+        return false;
+      double bA[3], bB[3], d[3];
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          const unsigned int k = (j + 1) % 3, l = (j + 2) % 3;
+          bA[j] = cross(A, T[k], T[l]) / area2;
+          bB[j] = cross(B, T[k], T[l]) / area2;
+          d[j]  = bB[j] - bA[j];
+        }
+      double s0 = 0, s1 = 1;
+      for (unsigned int j = 0; j < 3; ++j)
+        if (d[j] == 0)
+          {
+            if (bA[j] < 0)
+              return false;
+          }
+        else
+          {
+            const double sc = -bA[j] / d[j];
+            if (d[j] > 0)
+              s0 = std::max(s0, sc);
+            else
+              s1 = std::min(s1, sc);
+          }
+      if (!(s1 > s0))
+        return false;
+      double       br[5];
+      unsigned int n = 0;
+      br[n++]        = s0;
+      for (unsigned int j = 0; j < 3; ++j)
+        for (unsigned int k = j + 1; k < 3; ++k)
+          {
+            const double den = d[j] - d[k];
+            if (den != 0)
+              {
+                const double sc = (bA[k] - bA[j]) / den;
+                if (sc > s0 && sc < s1)
+                  br[n++] = sc;
+              }
+          }
+      br[n++] = s1;
+      for (unsigned int i = 1; i < n; ++i)
+        for (unsigned int j = i; j > 0 && br[j] < br[j - 1]; --j)
+          std::swap(br[j], br[j - 1]);
+      I0 = I1 = Ib[0] = Ib[1] = Ib[2] = 0;
+      for (unsigned int q = 0; q + 1 < n; ++q)
+        {
+          const double sa = br[q], sb = br[q + 1];
+          if (!(sb > sa))
+            continue;
+          const double h     = (sb - sa) / 6;
+          const double sp[3] = {sa, 0.5 * (sa + sb), sb};
+          const double wp[3] = {h, 4 * h, h};
+          for (unsigned int r = 0; r < 3; ++r)
+            {
+              const double s = sp[r];
+              double       b[3];
+              for (unsigned int j = 0; j < 3; ++j)
+                b[j] = bA[j] + s * d[j];
+              const double phi = 3 * std::max(0., std::min({b[0], b[1], b[2]}));
+              const double w   = wp[r] * phi;
+              I0 += w * (1 - s);
+              I1 += w * s;
+              for (unsigned int j = 0; j < 3; ++j)
+                Ib[j] += w * b[j];
+            }
+        }
+      return I0 + I1 > 0;
+    }
+
+    // The normal force of one pair of triangles: the first three points are
+    // the contactor c, the last three the target t; each acts as contactor
+    // with its free edges in turn. f: forces on the six points; F: their sum
+    // on c; P: the force-weighted point of application; w: the total force
+    // magnitude sum.
+    struct PairForce
+    {
+      double       f[6][2];
+      double       F[2];
+      double       P[2];
+      double       w;
+      unsigned int target;
+      double       bc[3], bt[3];
+    };
+
+    // Whether the closed half-plane behind one edge of a triangle holds
+    // the other triangle whole: an edge normal of one of them separates
+    // them (separating axis theorem; for two convex polygons the edge
+    // normals suffice). Triangles that only touch are separated too: the
+    // potential of a triangle vanishes on its boundary, so their contact
+    // force is zero. X as in pair_force(), both counter-clockwise.
+    inline bool
+    separated(const double X[6][2])
+    {
+      for (unsigned int o = 0; o < 6; o += 3)
+        {
+          const unsigned int other = 3 - o;
+          for (unsigned int e = 0; e < 3; ++e)
+            {
+              const double *a  = X[o + e];
+              const double *b  = X[o + (e + 1) % 3];
+              const double  nx = b[1] - a[1], ny = a[0] - b[0]; // outward
+              const double  d   = nx * a[0] + ny * a[1];
+              bool          out = true;
+              for (unsigned int k = 0; k < 3; ++k)
+                out &= nx * X[other + k][0] + ny * X[other + k][1] >= d;
+              if (out)
+                return true;
+            }
+        }
+      return false;
+    }
+
+    [[gnu::always_inline]] inline bool
+    pair_force(const double        X[6][2],
+               const unsigned char free_c,
+               const unsigned char free_t,
+               const double        p,
+               PairForce          &out)
+    {
+      for (auto &f : out.f)
+        f[0] = f[1] = 0;
+      double wsum = 0, Px = 0, Py = 0;
+      for (unsigned int dir = 0; dir < 2; ++dir)
+        {
+          const unsigned int  oc   = dir ? 3 : 0;
+          const unsigned int  ot   = dir ? 0 : 3;
+          const unsigned char mask = dir ? free_t : free_c;
+          if (!mask)
+            continue;
+          const double T[3][2] = {{X[ot][0], X[ot][1]},
+                                  {X[ot + 1][0], X[ot + 1][1]},
+                                  {X[ot + 2][0], X[ot + 2][1]}};
+          for (unsigned int e = 0; e < 3; ++e)
+            {
+              if (!(mask & (1u << e)))
+                continue;
+              const unsigned int a = oc + e, b = oc + (e + 1) % 3;
+              double             I0, I1, Ib[3];
+              if (!edge_integrals(X[a], X[b], T, I0, I1, Ib))
+                continue;
+              // L n, n the outward normal of the counter-clockwise edge.
+              const double nx = X[b][1] - X[a][1];
+              const double ny = -(X[b][0] - X[a][0]);
+              out.f[a][0] -= p * I0 * nx;
+              out.f[a][1] -= p * I0 * ny;
+              out.f[b][0] -= p * I1 * nx;
+              out.f[b][1] -= p * I1 * ny;
+              for (unsigned int j = 0; j < 3; ++j)
+                {
+                  out.f[ot + j][0] += p * Ib[j] * nx;
+                  out.f[ot + j][1] += p * Ib[j] * ny;
+                }
+              const double w  = p * std::sqrt(nx * nx + ny * ny) * (I0 + I1);
+              const double sb = I1 / (I0 + I1);
+              Px += w * (X[a][0] + sb * (X[b][0] - X[a][0]));
+              Py += w * (X[a][1] + sb * (X[b][1] - X[a][1]));
+              wsum += w;
+            }
+        }
+      if (!(wsum > 0))
+        return false;
+      out.F[0] = out.f[0][0] + out.f[1][0] + out.f[2][0];
+      out.F[1] = out.f[0][1] + out.f[1][1] + out.f[2][1];
+      out.P[0] = Px / wsum;
+      out.P[1] = Py / wsum;
+      out.w    = wsum;
+      return true;
+    }
+
+    // Sutherland-Hodgman: the part of polygon `poly` inside the
+    // counter-clockwise triangle S.
+    inline std::vector<std::array<double, 2>>
+    clip(std::vector<std::array<double, 2>> poly, const double S[3][2])
+    {
+      for (unsigned int e = 0; e < 3 && !poly.empty(); ++e)
+        {
+          const double                      *a = S[e], *b = S[(e + 1) % 3];
+          std::vector<std::array<double, 2>> out;
+          for (std::size_t i = 0; i < poly.size(); ++i)
+            {
+              const auto  &P  = poly[i];
+              const auto  &Q  = poly[(i + 1) % poly.size()];
+              const double dp = cross(a, b, P.data());
+              const double dq = cross(a, b, Q.data());
+              if (dp >= 0)
+                out.push_back(P);
+              if ((dp >= 0) != (dq >= 0))
+                {
+                  const double r = dp / (dp - dq);
+                  out.push_back(
+                    {{P[0] + r * (Q[0] - P[0]), P[1] + r * (Q[1] - P[1])}});
+                }
+            }
+          poly = std::move(out);
+        }
+      return poly;
+    }
+
+    // Integral of the potential of T over the overlap of C and T: on the
+    // sub-triangle of T made of edge (T[i+1], T[i+2]) and the centroid,
+    // phi = 3 b_i is linear, so the integral is the clipped area times
+    // phi at the centroid of the clipped polygon.
+    inline double
+    overlap_potential(const double C[3][2], const double T[3][2])
+    {
+      const double G[2] = {(T[0][0] + T[1][0] + T[2][0]) / 3,
+                           (T[0][1] + T[1][1] + T[2][1]) / 3};
+      double       sum  = 0;
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          const unsigned int k = (i + 1) % 3, l = (i + 2) % 3;
+          const double       S[3][2] = {{T[k][0], T[k][1]},
+                                        {T[l][0], T[l][1]},
+                                        {G[0], G[1]}};
+          const auto         poly    = clip({{{C[0][0], C[0][1]}},
+                                             {{C[1][0], C[1][1]}},
+                                             {{C[2][0], C[2][1]}}},
+                                 S);
+          if (poly.size() < 3)
+            continue;
+          double a = 0, cx = 0, cy = 0;
+          for (std::size_t j = 1; j + 1 < poly.size(); ++j)
+            {
+              const double t =
+                0.5 * cross(poly[0].data(), poly[j].data(), poly[j + 1].data());
+              a += t;
+              cx += t * (poly[0][0] + poly[j][0] + poly[j + 1][0]) / 3;
+              cy += t * (poly[0][1] + poly[j][1] + poly[j + 1][1]) / 3;
+            }
+          if (!(a > 0))
+            continue;
+          const double P[2] = {cx / a, cy / a};
+          sum += a * 3 *
+                 std::max(0., cross(P, T[k], T[l]) / cross(T[0], T[1], T[2]));
+        }
+      return sum;
+    }
+  } // namespace contact_geometry
+} // namespace fdem
+
+#endif
