@@ -1,6 +1,7 @@
 #include <fdem/base/checkpoint.h>
 #include <fdem/base/parallel.h>
 #include <fdem/discrete/contact_geometry.h>
+#include <fdem/discrete/contact_laws.h>
 #include <fdem/discrete/potential_contact_force.h>
 
 #include <algorithm>
@@ -45,13 +46,6 @@ namespace fdem
                       edges});
     prepared_for = static_cast<unsigned long>(-1);
     return joints.size() - 1;
-  }
-
-  double
-  PotentialContactForce::joint_displacement(const JointPoint &jp) const
-  {
-    return jp.slip + std::abs(jp.shear) /
-                       (joints[jp.joint].law.tangential_penalty * jp.length);
   }
 
   void
@@ -355,9 +349,8 @@ namespace fdem
           const double tx = -ny, ty = nx;
 
           // Dissipative impact law on the normalised overlap a.
-          const double a     = Nn / (law.penalty * tri_length[ci]);
-          double       scale = 1;
-          pd.h.a_max         = std::max(a, old.a_max);
+          const double a = Nn / (law.penalty * tri_length[ci]);
+          pd.h.a_max     = std::max(a, old.a_max);
           if (a > out.overlap.a)
             {
               out.overlap.a     = a;
@@ -366,8 +359,8 @@ namespace fdem
               out.overlap.x     = (X[0][0] + X[1][0] + X[2][0]) / 3;
               out.overlap.y     = (X[0][1] + X[1][1] + X[2][1]) / 3;
             }
-          if (a < old.a_max && law.exponent != 1)
-            scale = std::pow(a / old.a_max, law.exponent - 1);
+          const double scale =
+            impact_unloading_factor(a, old.a_max, law.exponent);
           const double normal = scale * Nn;
           pd.normal           = normal;
 
@@ -389,28 +382,15 @@ namespace fdem
               Tmax = law.tan_friction * normal;
             }
           const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
-          // A change of stiffness (a new joint point length) rescales the
-          // spring at constant elastic displacement.
-          const double T0 = old.k > 0 ? old.T * kt / old.k : 0;
-          const double Tt = T0 - kt * du;
-          double       T  = Tt;
-          // While the initial state settles the contacts stick: the
-          // gravity equilibrium forms with elastic joints, and the strength
-          // acts from time zero on.
-          if (hold_tangential_)
-            Tmax = std::max(Tmax, std::abs(Tt));
-          if (std::abs(Tt) > Tmax)
-            {
-              // Return mapping: the plastic slip is the excess of the trial
-              // force over the stiffness.
-              T       = std::copysign(Tmax, Tt);
-              pd.slip = std::abs(Tt - T) / kt;
-            }
-          pd.h.T    = T;
-          pd.h.k    = kt;
-          pd.Tmax   = Tmax;
-          pd.node_t = tris[pf.front().target].point[0];
-          pd.other  = other;
+          const auto   sp = TangentialSpring::update(
+            old.T, old.k, kt, du, Tmax, hold_tangential_);
+          const double T = sp.T;
+          pd.slip        = sp.slip;
+          pd.h.T         = T;
+          pd.h.k         = kt;
+          pd.Tmax        = sp.Tmax;
+          pd.node_t      = tris[pf.front().target].point[0];
+          pd.other       = other;
           for (unsigned int d = 0; d < 2; ++d)
             {
               pd.P[d]  = Pw[d] / wsum;
@@ -586,149 +566,5 @@ namespace fdem
         last_dt;
     walls_.end_step(s, last_dt);
     bonds_.end_step(s, joints, dissipated_joint);
-  }
-
-  void
-  PotentialContactForce::energy(const NodalState        &s,
-                                std::vector<EnergyTerm> &terms) const
-  {
-    const auto &tris  = search_.triangles();
-    const auto &cands = search_.candidates();
-    double      En    = 0;
-    for (const auto &[i, j] : cands)
-      {
-        const auto &tc = tris[i], &tt = tris[j];
-        double      C[3][2], T[3][2];
-        for (unsigned int k = 0; k < 3; ++k)
-          {
-            C[k][0] = search_.px(s, tc.point[k]);
-            C[k][1] = search_.py(s, tc.point[k]);
-            T[k][0] = search_.px(s, tt.point[k]);
-            T[k][1] = search_.py(s, tt.point[k]);
-          }
-        const double p = laws[tc.owner * n_owners + tt.owner].penalty;
-        if (tc.free_edges)
-          En += p * overlap_potential(C, T);
-        if (tt.free_edges)
-          En += p * overlap_potential(T, C);
-      }
-    double Et = 0;
-    for (const auto &h : history)
-      if (h.k > 0)
-        Et += 0.5 * h.T * h.T / h.k;
-    bonds_.add_energy(s, joints, En);
-    terms.push_back({"contact normal", En, EnergyTerm::stored});
-    terms.push_back({"contact tangential", Et, EnergyTerm::stored});
-    terms.push_back({"friction", dissipated_friction, EnergyTerm::dissipated});
-    terms.push_back({"impact", dissipated_impact, EnergyTerm::dissipated});
-    terms.push_back({"joint", dissipated_joint, EnergyTerm::dissipated});
-    terms.push_back({"contact damping",
-                     rigid_damping.dissipated_dashpot,
-                     EnergyTerm::dissipated});
-    terms.push_back({"restitution",
-                     rigid_damping.dissipated_restitution,
-                     EnergyTerm::dissipated});
-    terms.push_back(
-      {"support work", rigid_damping.support_work, EnergyTerm::work});
-  }
-
-  double
-  PotentialContactForce::eigenvalue_bound(const NodalState &s) const
-  {
-    // A node pressed a distance d into a triangle of altitude h takes
-    // p L d / h from its own free edges (L their length) and about as much
-    // from the target's edges inside its cells; a node between two contacts
-    // twice that. The stick springs add up to ratio 3 p L / h, a joint
-    // p_t L. Bound: k_i = ((4 + 3 ratio) p / h_min + p_t) L_i, with L_i
-    // the free edges at node i (half the other edges of its triangles).
-    const auto        &tris = search_.triangles();
-    const unsigned int nn   = search_.n_nodes_total();
-    if (tris.empty() || n_owners == 0)
-      return 0;
-    // One group only (a single body, no walls): nothing can ever touch.
-    bool several = false;
-    for (const auto &t : tris)
-      several = several || t.group != tris.front().group;
-    if (!several)
-      return 0;
-    double h_min = std::numeric_limits<double>::max();
-    for (const auto &t : tris)
-      {
-        double X[3][2];
-        for (unsigned int e = 0; e < 3; ++e)
-          {
-            X[e][0] = search_.px(s, t.point[e]);
-            X[e][1] = search_.py(s, t.point[e]);
-          }
-        double longest = 0;
-        for (unsigned int e = 0; e < 3; ++e)
-          longest = std::max(longest,
-                             std::hypot(X[(e + 1) % 3][0] - X[e][0],
-                                        X[(e + 1) % 3][1] - X[e][1]));
-        h_min = std::min(h_min, cross(X[0], X[1], X[2]) / longest);
-      }
-    std::vector<double> stiff(n_owners, 0.), joint_pt(n_owners, 0.);
-    for (unsigned int a = 0; a < n_owners; ++a)
-      for (unsigned int b = 0; b < n_owners; ++b)
-        {
-          const Law &l = laws[a * n_owners + b];
-          stiff[a] =
-            std::max(stiff[a], l.penalty * (4 + 3 * l.tangential_ratio));
-        }
-    for (const auto &J : joints)
-      for (const unsigned int o : {J.owner_a, J.owner_b})
-        joint_pt[o] = std::max(joint_pt[o], J.law.tangential_penalty);
-    std::vector<double> k(nn, 0.);
-    for (const auto &t : tris)
-      {
-        if (t.rigid)
-          continue;
-        for (unsigned int e = 0; e < 3; ++e)
-          {
-            const unsigned int a = t.point[e], b = t.point[(e + 1) % 3];
-            const double       L = std::hypot(s.x[b] - s.x[a], s.y[b] - s.y[a]);
-            const double       w = (t.free_edges & (1u << e)) ? 1. : 0.5;
-            const double       ke =
-              w * L * (stiff[t.owner] / h_min + joint_pt[t.owner]);
-            k[a] += ke;
-            k[b] += ke;
-          }
-      }
-    double lambda = 0;
-    for (unsigned int i = 0; i < nn; ++i)
-      if (k[i] > 0)
-        lambda = std::max(lambda, k[i] * s.inv_mass[i]);
-    return lambda;
-  }
-
-  void
-  PotentialContactForce::probes(
-    const NodalState &,
-    std::vector<std::pair<std::string, double>> &out) const
-  {
-    for (unsigned int j = 0; j < joints.size(); ++j)
-      {
-        double       sum = 0, max = 0, T = 0, N = 0, L = 0;
-        unsigned int n = 0;
-        for (const auto &jp : joint_points_)
-          if (jp.joint == j && jp.touched)
-            {
-              const double u = joint_displacement(jp);
-              sum += u;
-              max = std::max(max, u);
-              ++n;
-              if (jp.in_contact)
-                {
-                  T += std::abs(jp.shear);
-                  N += jp.normal;
-                  L += jp.length;
-                }
-            }
-        const std::string &nm = joints[j].name;
-        out.emplace_back(nm + " mean slip", n ? sum / n : 0.);
-        out.emplace_back(nm + " max slip", max);
-        out.emplace_back(nm + " shear stress", L > 0 ? T / L : 0.);
-        out.emplace_back(nm + " normal stress", L > 0 ? N / L : 0.);
-      }
   }
 } // namespace fdem

@@ -2,6 +2,7 @@
 #define fdem_discrete_potential_contact_force_h
 
 #include <fdem/base/force_contributor.h>
+#include <fdem/discrete/contact_laws.h>
 #include <fdem/discrete/contact_search.h>
 #include <fdem/discrete/joint_bonds.h>
 #include <fdem/discrete/joint_shear_law.h>
@@ -39,17 +40,8 @@ namespace fdem
   class PotentialContactForce : public ForceContributor
   {
   public:
-    struct Law
-    {
-      double penalty          = 1e9; // p [Pa]
-      double tan_friction     = 0.577;
-      double exponent         = 1; // B
-      double tangential_ratio = 1;
-      // Restitution of the bodies' rebound and fraction of critical
-      // damping of their tangential motion (RigidBodyContactDamping).
-      double restitution        = 1;
-      double tangential_damping = 0;
-    };
+    // The law of a pair of owners (discrete/contact_laws.h).
+    using Law = ContactLaw;
 
     ContactSearch &
     search()
