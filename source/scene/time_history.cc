@@ -394,7 +394,13 @@ namespace fdem
 
     const double        factor = scale * si_factor(units);
     std::vector<double> values;
-    values.reserve(npts);
+    // The header's count is not trusted for memory: a value takes at least
+    // two bytes of the file (a digit and a separator), so a 60-byte file
+    // claiming 6.8e7 points reserved 542 MB (found by the record fuzzer).
+    std::error_code ec;
+    const auto      bytes = std::filesystem::file_size(file, ec);
+    values.reserve(ec ? std::min<std::size_t>(npts, 1 << 20) :
+                        std::min<std::size_t>(npts, bytes / 2 + 1));
     std::string  line;
     unsigned int line_number = 4;
     while (std::getline(in, line))
