@@ -141,8 +141,8 @@ namespace fdem
       {
         // Summed in node order on one thread: the same for any thread
         // count.
-        double       ke = 0;
-        const double *m = s.mass.data();
+        double        ke = 0;
+        const double *m  = s.mass.data();
         for (std::size_t i = 0; i < n; ++i)
           ke += m[i] * (vx[i] * vx[i] + vy[i] * vy[i]);
         if (ke < kinetic_last)

@@ -24,11 +24,10 @@ namespace fdem
       const double e = J - 1;
       if (std::abs(e) < 1e-3)
         return e *
-               (1 -
-                e * (0.5 -
-                     e * (1. / 3 -
-                          e * (0.25 -
-                               e * (0.2 - e * (1. / 6 - e * (1. / 7)))))));
+               (1 - e * (0.5 -
+                         e * (1. / 3 -
+                              e * (0.25 -
+                                   e * (0.2 - e * (1. / 6 - e * (1. / 7)))))));
       return std::log(J);
     }
 

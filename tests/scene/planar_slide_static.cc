@@ -4,8 +4,8 @@
 // After dynamic relaxation (joints held elastic) the block stays on a
 // joint of peak (= residual) friction angle 26 deg (it comes to rest after
 // a few mm of slip: below 0.5 mm in the last 0.5 s of 2 s) and slides at
-// 24 deg (slip over 1 s above 5 cm; a rigid block would slide 0.09 m). The block
-// area of the mesh matches the limit-equilibrium block within 1 %.
+// 24 deg (slip over 1 s above 5 cm; a rigid block would slide 0.09 m). The
+// block area of the mesh matches the limit-equilibrium block within 1 %.
 #include <fdem/analysis/planar_block.h>
 #include <fdem/driver/simulation.h>
 
@@ -93,9 +93,9 @@ main(int argc, char **argv)
       sim.advance(std::lround(0.75 * T / sim.time_step()));
       const double u1 = mean_slip(sim);
       sim.advance(std::lround(0.25 * T / sim.time_step()));
-      const double      du   = mean_slip(sim) - u0;
-      const std::string what = "phi_p = phi_r = " + fdem_test::Log::round(phi) +
-                               " deg: joint slip ";
+      const double      du = mean_slip(sim) - u0;
+      const std::string what =
+        "phi_p = phi_r = " + fdem_test::Log::round(phi) + " deg: joint slip ";
       if (stays)
         {
           log.check_below(what + "from 1.5 to 2 s [m]",
