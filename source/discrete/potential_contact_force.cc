@@ -257,8 +257,9 @@ namespace fdem
       ContactChunk &out = contact_chunks[k0 / parallel::contact_chunk_size];
       out.k0            = k0;
       out.k1            = k1;
-      std::vector<PairForce> pf;
-      pf.reserve(16);
+      // The pairs of one contact, in a buffer kept by each thread across
+      // chunks and steps (it was allocated per chunk, every step).
+      thread_local std::vector<PairForce> pf;
       for (std::size_t k = k0; k < k1; ++k)
         {
           Pending       &pd     = pending[k];
