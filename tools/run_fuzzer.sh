@@ -7,7 +7,8 @@
 # with the scenes of prm/ and tests/), mesh (a .msh read through Gmsh,
 # fuzz/seeds/mesh), record (PEER AT2 and CSV records, fuzz/seeds/record),
 # checkpoint (a checkpoint opened as --restart does;
-# seeded with build-fuzz/seed.h5 if present, see doc/robustness.md).
+# seeded with fuzz/seeds/checkpoint and build-fuzz/seed.h5 if present, see
+# doc/robustness.md).
 # Each run is capped at RSS_MB (default 2048) MB of memory and 512 MB per
 # allocation; ASan's quarantine is kept small so that the cap holds for
 # long runs. Needs clang and libFuzzer; on Debian/Ubuntu:
@@ -59,6 +60,7 @@ for t in $targets; do
     mesh) cp fuzz/seeds/mesh/* "$dir/corpus/" ;;
     record) cp fuzz/seeds/record/* "$dir/corpus/" ;;
     checkpoint)
+      cp fuzz/seeds/checkpoint/* "$dir/corpus/"
       [ -f build-fuzz/seed.h5 ] && cp build-fuzz/seed.h5 "$dir/corpus/" ;;
   esac
   objs=""
