@@ -9,7 +9,8 @@ CASE: degrading (the scene as it is: phi_p 40 -> phi_r 20), constant
 (phi_r = phi_p = 40, 14 s, result 3), glued (phi 80: the block cannot slide,
 which gives the motion at the block base for a Newmark analysis, result 4).
 The variant's scene includes prm/planar_slide.prm and overrides only what
-it says; its output goes to output/variants/NAME/."""
+it says; its output goes to output/variants/NAME/. The functions are used
+by tools/planar_slide_convergence.py as well."""
 import csv
 import os
 import subprocess
@@ -17,14 +18,14 @@ import sys
 import time
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE_MESH = ["1.5", "2.5", "6.0"]  # prm/planar_slide.geo's own sizes
 
 
-def main():
-    fdem, name, case = sys.argv[1:4]
-    # The scene's own mesh sizes by default (prm/planar_slide.geo).
-    mesh = sys.argv[4:7] if len(sys.argv) >= 7 else ["1.5", "2.5", "6.0"]
-    safety = sys.argv[7] if len(sys.argv) >= 8 else None
-    work = os.path.abspath("output/variants")
+def write_scene(name, case, mesh=None, safety=None, end_time=None,
+                work="output/variants", extra=""):
+    """Writes output/variants/NAME.prm (and its .geo); returns the .prm."""
+    mesh = mesh or SCENE_MESH
+    work = os.path.abspath(work)
     os.makedirs(work, exist_ok=True)
     text = f"include {root}/prm/planar_slide.prm\n"
     text += f"subsection Scene\n  set Name = {name}\n"
@@ -37,8 +38,10 @@ def main():
     text += f"  set Mesh file = {geo}\n"
     text += "end\n"
     text += "subsection Time\n"
-    if case == "constant":
-        text += "  set End time = 14\n"
+    if end_time is None and case == "constant":
+        end_time = 14
+    if end_time is not None:
+        text += f"  set End time = {end_time}\n"
     if safety:
         text += f"  set Safety factor = {safety}\n"
     text += "end\n"
@@ -47,27 +50,49 @@ def main():
         text += (f"subsection Joint joint\n  set Peak friction angle = "
                  f"{phi[0]}\n  set Residual friction angle = {phi[1]}\nend\n")
     text += "subsection Output\n  set Progress = false\nend\n"
+    text += extra
     prm = os.path.join(work, f"{name}.prm")
     with open(prm, "w") as f:
         f.write(text)
+    return prm
+
+
+def run(fdem, prm, threads=None):
+    """Runs fdem on PRM; returns (wall seconds, CompletedProcess)."""
+    cmd = [fdem, "--overwrite"]
+    if threads:
+        cmd += ["--threads", str(threads)]
     t0 = time.time()
-    run = subprocess.run([fdem, "--overwrite", prm], capture_output=True,
-                         text=True)
-    wall = time.time() - t0
-    sys.stdout.write(run.stdout)
-    sys.stderr.write(run.stderr)
-    with open(os.path.join(work, name, "joints.csv")) as f:
-        rows = list(csv.DictReader(f))
+    done = subprocess.run(cmd + [prm], capture_output=True, text=True)
+    return time.time() - t0, done
 
-    def slip_at(t):
-        best = min(rows, key=lambda r: abs(float(r["time"]) - t))
-        return float(best["joint mean slip"])
 
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def value_at(rows, column, t):
+    """The column's value in the row whose time is nearest to t."""
+    best = min(rows, key=lambda r: abs(float(r["time"]) - t))
+    return float(best[column])
+
+
+def main():
+    fdem, name, case = sys.argv[1:4]
+    mesh = sys.argv[4:7] if len(sys.argv) >= 7 else SCENE_MESH
+    safety = sys.argv[7] if len(sys.argv) >= 8 else None
+    prm = write_scene(name, case, mesh, safety)
+    wall, done = run(fdem, prm)
+    sys.stdout.write(done.stdout)
+    sys.stderr.write(done.stderr)
+    rows = read_csv(os.path.join(os.path.dirname(prm), name, "joints.csv"))
+    slip = "joint mean slip"
     print(f"{name}: case {case}, mesh h = {'/'.join(mesh)} m, safety "
-          f"{safety or 'default'}: slip at 2 s {slip_at(2):.4f} m, at 10 s "
-          f"{slip_at(10):.4f} m, at the end ({float(rows[-1]['time']):.2f} s)"
-          f" {float(rows[-1]['joint mean slip']):.4f} m; wall {wall:.0f} s; "
-          f"exit {run.returncode}")
+          f"{safety or 'default'}: slip at 2 s {value_at(rows, slip, 2):.4f} "
+          f"m, at 10 s {value_at(rows, slip, 10):.4f} m, at the end "
+          f"({float(rows[-1]['time']):.2f} s) {float(rows[-1][slip]):.4f} m;"
+          f" wall {wall:.0f} s; exit {done.returncode}")
 
 
 if __name__ == "__main__":
