@@ -16,8 +16,10 @@ that time (e.g. while the energy balance still closes).
   /usr/bin/python3 tools/plot_rockfall.py --motion RUN_DIR T0 T1
 
 prints per boulder (parent) the displacement of its largest fragment's
-centroid and its rotation between T0 and T1, and whether it moved
-(displacement > 5 cm).
+centroid and its rotation between T0 and T1, whether it moved
+(displacement > 5 cm), how (sliding, sliding + rotation above 10 deg,
+rolling above 90 deg) and whether it fell (its largest fragment ended past
+the toe, off the slope), and the counts of each.
 """
 import csv
 import math
@@ -88,8 +90,9 @@ def motion(run, t0, t1):
             for p, d in cur.items():
                 rot[p] += d["omega"] * (t - prev)
         prev = t
-    moved = []
-    print("boulder  dx[m]    dy[m]    |d|[m]  rotation[deg]  pieces  moved  how")
+    moved, fell, hows = [], [], defaultdict(int)
+    print("boulder  dx[m]    dy[m]    |d|[m]  rotation[deg]  pieces  moved  "
+          "fell  how")
     for p in sorted(a):
         if p not in b:
             continue
@@ -103,11 +106,20 @@ def motion(run, t0, t1):
         if mv:
             how = ("rolling" if abs(th) > 90 else
                    "sliding + rotation" if abs(th) > 10 else "sliding")
+        down = b[p]["cx"] < TOE
         if mv:
             moved.append(p + 1)
-        print("%7d %8.3f %8.3f %8.3f %12.1f %7d  %5s  %s" %
-              (p + 1, dx, dy, dist, th, n, "yes" if mv else "no", how))
+            hows[how] += 1
+        if down:
+            fell.append(p + 1)
+        print("%7d %8.3f %8.3f %8.3f %12.1f %7d  %5s  %4s  %s" %
+              (p + 1, dx, dy, dist, th, n, "yes" if mv else "no",
+               "yes" if down else "no", how))
     print("moved (%d of %d): %s" % (len(moved), len(a), " ".join(map(str, moved))))
+    print("how: " + ", ".join("%s %d" % kv for kv in sorted(hows.items())))
+    print("fell past the toe (%d of %d): %s" %
+          (len(fell), len(a), " ".join(map(str, fell))))
+    return len(moved), len(fell)
 
 
 def main():

@@ -34,11 +34,49 @@ namespace fdem
       return s == std::string::npos ? "" : line.substr(s, e - s + 1);
     }
 
+    // A line of an included file that sets a file name ('Mesh file', a
+    // record's 'File') to a relative path gets the path made absolute
+    // against the folder of that included file: a relative name means the
+    // same wherever the file is included from (the top file's own names
+    // are resolved against its folder later, Parameters::resolve).
+    std::string
+    with_path_resolved(const std::string           &line,
+                       const std::filesystem::path &folder)
+    {
+      const auto b = line.find_first_not_of(" \t");
+      if (b == std::string::npos || line.compare(b, 4, "set ") != 0)
+        return line;
+      const auto eq = line.find('=', b);
+      if (eq == std::string::npos)
+        return line;
+      std::string key = line.substr(b + 4, eq - b - 4);
+      key.erase(key.find_last_not_of(" \t") + 1);
+      key.erase(0, key.find_first_not_of(" \t"));
+      if (key != "Mesh file" && key != "File")
+        return line;
+      const auto hash  = line.find('#', eq);
+      std::string value = line.substr(eq + 1, hash == std::string::npos ?
+                                                std::string::npos :
+                                                hash - eq - 1);
+      const auto vb     = value.find_first_not_of(" \t\r");
+      if (vb == std::string::npos)
+        return line;
+      value.erase(value.find_last_not_of(" \t\r") + 1);
+      value.erase(0, vb);
+      if (std::filesystem::path(value).is_absolute())
+        return line;
+      const std::string absolute =
+        std::filesystem::absolute(folder / value).lexically_normal().string();
+      return line.substr(0, eq + 1) + " " + absolute +
+             (hash == std::string::npos ? "" : "  " + line.substr(hash));
+    }
+
     std::string
     expand(const std::string           &text,
            const std::filesystem::path &folder,
            const std::string           &name,
-           std::vector<std::string>    &chain)
+           std::vector<std::string>    &chain,
+           const bool                   included)
     {
       std::istringstream in(text);
       std::ostringstream out;
@@ -49,7 +87,8 @@ namespace fdem
           const std::string inc = included_name(line);
           if (inc.empty())
             {
-              out << line << "\n";
+              out << (included ? with_path_resolved(line, folder) : line)
+                  << "\n";
               continue;
             }
           const std::string where = (name.empty() ? "" : name + ", ") +
@@ -122,7 +161,8 @@ namespace fdem
           out << expand(buffer.str(),
                         found.parent_path(),
                         found.lexically_normal().string(),
-                        chain);
+                        chain,
+                        true);
           chain.pop_back();
         }
       return out.str();
@@ -141,6 +181,6 @@ namespace fdem
     if (std::filesystem::is_regular_file(top, ec))
       chain.push_back(std::filesystem::weakly_canonical(top, ec).string());
     (void)name;
-    return expand(text, folder.empty() ? "." : folder, "", chain);
+    return expand(text, folder.empty() ? "." : folder, "", chain, false);
   }
 } // namespace fdem

@@ -6,7 +6,8 @@
 // scene that includes itself, a mesh size far too small for the geometry,
 // a 3-D mesh, a .geo syntax error, an absolute 'Scene/Name'. A step equal
 // to the limit that a refusal prints is accepted; an include file is found
-// beside the file that includes it; a record that starts after the end
+// beside the file that includes it, and the mesh of an included base
+// scene beside that base scene; a record that starts after the end
 // time is warned about.
 #include <fdem/driver/simulation.h>
 
@@ -220,6 +221,15 @@ main(int argc, char **argv)
                         "inc\n set Mesh file = rect.geo\nend\n");
   log.line("include beside the including file:\n  " +
            error_of_file("sub/main.prm"));
+  // A base scene included from another folder finds its mesh beside
+  // itself, not beside the including file (there is no rect.geo there).
+  std::filesystem::create_directories("other");
+  fdem_test::write_text("sub/base.prm",
+                        good_body + "subsection Scene\n set Name = based\n"
+                                    " set Mesh file = rect.geo\nend\n");
+  fdem_test::write_text("other/main.prm", "include ../sub/base.prm\n");
+  log.line("a base scene's mesh, included from another folder:\n  " +
+           error_of_file("other/main.prm"));
 
   // The step that a refusal names as the limit passes.
   const std::string big = error_of(

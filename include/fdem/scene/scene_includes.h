@@ -11,8 +11,11 @@ namespace fdem
   // recurse without end on a file that includes itself). A relative name is
   // looked for in the folder of the file that includes it, then in the
   // working directory (where scenes run from the repository root have
-  // looked so far). A missing file, a cycle (the chain is named) or more
-  // than 16 levels are an InputError.
+  // looked so far). In an included file, a relative 'Mesh file' or 'File'
+  // (a record) is made absolute against that file's folder, so that a base
+  // scene finds its mesh and records wherever it is included from; the top
+  // file's relative names stay relative to its own folder. A missing file,
+  // a cycle (the chain is named) or more than 16 levels are an InputError.
   std::string
   expand_includes(const std::string &text,
                   const std::string &folder,
