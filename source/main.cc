@@ -110,10 +110,19 @@ namespace
               << prm.scene.name
               << "/ (solution.pvd, energy.csv; with fracturable bodies "
                  "also cracks.pvd, fragments.csv)\n";
-    if (!r.checkpoint.empty() && r.time < prm.time.end_time * (1 - 1e-9))
+    // A checkpoint may also be there from the wall-time interval: the
+    // reason comes from the run, not from the files it left.
+    if (r.stopped_by_step_limit)
       std::cout << "fdem: stopped at 'Time/Maximum number of steps' before "
                    "the end time; continue with: fdem --restart "
                 << r.checkpoint << "\n";
+    else if (r.settled)
+      std::cout << "fdem: the motion died down at t = " << r.time
+                << " s: the kinetic energy of the moving bodies fell below "
+                << "'Time/Stop below kinetic energy' = "
+                << prm.time.stop_kinetic_fraction << " of its peak (not before "
+                << "'Time/Earliest stop' = " << prm.time.earliest_stop
+                << " s); the run ends there\n";
     if (!prm.output.test_output.empty())
       write_test_output(prm.output.test_output, sim, r);
     return 0;

@@ -109,7 +109,9 @@ namespace fdem
           }
         rc.progress(s.time, s.step);
       }
-    if (rc.stopped_by_step_limit(s.time))
+    r.stopped_by_step_limit = rc.stopped_by_step_limit(s.time);
+    r.settled               = rc.settled();
+    if (r.stopped_by_step_limit)
       write_checkpoint();
     const double wall = rc.wall_seconds();
     if (m.prm.output.progress)

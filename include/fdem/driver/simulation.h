@@ -31,9 +31,13 @@ namespace fdem
     double        energy_error     = 0; // relative, see energy_balance_error()
     unsigned int  n_cells          = 0;
     unsigned int  n_nodes          = 0;
-    // The run stopped on this signal (SIGINT, SIGTERM) after writing a
-    // checkpoint; 0 otherwise.
-    int stop_signal = 0;
+    // Why the run ended before its end time, if it did: on this signal
+    // (SIGINT, SIGTERM) after writing a checkpoint (0 otherwise), at
+    // 'Time/Maximum number of steps' (a checkpoint to continue from), or
+    // because the motion died down ('Time/Stop below kinetic energy').
+    int  stop_signal           = 0;
+    bool stopped_by_step_limit = false;
+    bool settled               = false;
     // The last checkpoint the run wrote (empty: none).
     std::string checkpoint;
   };
