@@ -5,6 +5,7 @@ usage: /usr/bin/python3 tools/planar_slide_convergence.py FDEM CSV \
            [--cases degrading,constant] [--h 3,2.12,1.5,1.06,0.75] \
            [--safety 0.9,0.5] [--near 2.5] [--far 6] [--threads 1]
        /usr/bin/python3 tools/planar_slide_convergence.py --report CSV
+       /usr/bin/python3 tools/planar_slide_convergence.py --refill CSV
 
 Runs each (case, h_block, safety factor) as a variant of prm/planar_slide.prm
 (tools/planar_slide_variant.py: output/variants/conv_*), cheapest first,
@@ -19,8 +20,10 @@ its uncertainty.
 
 Quantities: the failure time (the mean joint slip passes u* = u_p (tan
 phi_p - tan phi_r) / (tan psi - tan phi_r), where the residual strength no
-longer holds the block; degrading case only), the mean joint slip at 2, 5
-and 10 s and at the end, the slip rate over the last second (at rest after
+longer holds the block; degrading case only), the block's displacement
+down the joint (its centroid, tools/planar_slide_variant.py) and the mean
+joint slip (accumulated at the joint points) at 2, 5 and 10 s and at the
+end, the slip rate over the last second (at rest after
 the shaking?), the largest energy balance error, the broken interfaces."""
 import csv
 import math
@@ -32,12 +35,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import planar_slide_variant as variant  # noqa: E402
 
 COLUMNS = ["case", "h_block", "h_near", "h_far", "safety", "cells",
-           "time_step", "steps", "wall_s", "ns_per_cell_step",
+           "time_step", "steps", "wall_s", "cpu_s", "ns_per_cell_step",
            "failure_time", "slip_2", "slip_5", "slip_10", "slip_end",
-           "end_time", "rate_last_s", "max_balance_error_pct",
+           "block_2", "block_5", "block_10", "block_end", "end_time", "rate_last_s", "max_balance_error_pct",
            "broken_interfaces", "exit"]
-QUANTITIES = ["failure_time", "slip_2", "slip_5", "slip_10", "slip_end",
-              "rate_last_s"]
+QUANTITIES = ["failure_time", "block_2", "block_5", "block_10", "block_end",
+              "slip_2", "slip_5", "slip_10", "slip_end", "rate_last_s"]
 # The scene's joint (prm/planar_slide.prm) and geometry.
 U_P, PHI_P, PHI_R, PSI = 0.05, 40.0, 20.0, 25.0
 
@@ -47,13 +50,27 @@ def u_star():
     return U_P * (t(PHI_P) - t(PHI_R)) / (t(PSI) - t(PHI_R))
 
 
+def run_name(case, h, near, far, safety):
+    return f"conv_{case}_h{h}_n{near}_f{far}_s{safety}"
+
+
+def block_columns(row, out):
+    """The block's displacement down the joint at 2, 5, 10 s and the end."""
+    end = float(row["end_time"])
+    for t, key in ((2, "block_2"), (5, "block_5"), (10, "block_10"),
+                   (end, "block_end")):
+        row[key] = f"{variant.block_displacement(out, t):.5f}"
+
+
 def measure(fdem, case, h, near, far, safety, threads):
-    name = f"conv_{case}_h{h}_n{near}_f{far}_s{safety}"
+    name = run_name(case, h, near, far, safety)
     prm = variant.write_scene(name, case, [h, near, far], safety)
-    wall, done = variant.run(fdem, prm, threads)
+    cpu = {}
+    wall, done = variant.run(fdem, prm, threads, cpu)
     out = os.path.join(os.path.dirname(prm), name)
     row = dict(case=case, h_block=h, h_near=near, h_far=far, safety=safety,
-               wall_s=f"{wall:.1f}", exit=done.returncode)
+               wall_s=f"{wall:.1f}", cpu_s=f"{cpu['seconds']:.1f}",
+               exit=done.returncode)
     m = re.search(r"(\d+) cells", done.stdout)
     row["cells"] = m.group(1) if m else ""
     m = re.search(r"time step ([0-9.e+-]+) s", done.stdout)
@@ -71,6 +88,7 @@ def measure(fdem, case, h, near, far, safety, threads):
     row["end_time"] = f"{end:.3f}"
     row["slip_end"] = f"{float(joints[-1][slip]):.5f}"
     row["rate_last_s"] = (f"{float(joints[-1][slip]) - variant.value_at(joints, slip, end - 1):.6f}")
+    block_columns(row, out)
     passed = [float(r["time"]) for r in joints if float(r[slip]) >= u_star()]
     row["failure_time"] = (f"{passed[0]:.3f}" if passed and case == "degrading"
                            else "")
@@ -91,16 +109,33 @@ def run_study(args):
         i += 2
     done = set()
     if os.path.exists(path):
-        for r in variant.read_csv(path):
+        old = variant.read_csv(path)
+        for r in old:
             done.add((r["case"], r["h_block"], r["h_near"], r["h_far"],
                       r["safety"]))
+        if old and list(old[0].keys()) != COLUMNS:
+            # A table of an earlier version of this script: rewritten with
+            # the current columns (the new ones empty).
+            # The block's displacement is read again from the runs' output.
+            with open(path, "w", newline="") as f:
+                w = csv.DictWriter(f, COLUMNS, restval="")
+                w.writeheader()
+                for r in old:
+                    r = {k: r.get(k, "") for k in COLUMNS}
+                    out = os.path.join(
+                        os.path.abspath("output/variants"),
+                        run_name(r["case"], r["h_block"], r["h_near"],
+                                 r["h_far"], r["safety"]))
+                    if not r["block_10"] and os.path.isdir(out):
+                        block_columns(r, out)
+                    w.writerow(r)
     else:
         with open(path, "w", newline="") as f:
             csv.writer(f).writerow(COLUMNS)
     # Cheapest first: coarse meshes and large steps.
     plan = [(c, h, s) for h in opts["h"].split(",")
             for s in opts["safety"].split(",")
-            for c in opts["cases"].split(",")]
+            for c in opts["cases"].split(",") if c != "none"]
     for case, h, s in plan:
         key = (case, h, opts["near"], opts["far"], s)
         if key in done:
@@ -155,7 +190,10 @@ def report(path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) >= 3 and sys.argv[1] == "--report":
+    if len(sys.argv) >= 3 and sys.argv[1] == "--refill":
+        # Rewrites the table with the current columns (nothing is run).
+        run_study([None, sys.argv[2], "--cases", "none"])
+    elif len(sys.argv) >= 3 and sys.argv[1] == "--report":
         report(sys.argv[2])
     elif len(sys.argv) >= 3:
         run_study(sys.argv[1:])

@@ -20,10 +20,12 @@ mean joint slip over WINDOW (0.2-0.7 s): the block slides if it is
 positive. The reported angle interpolates the acceleration linearly in tan
 phi between the two runs that bracket it (the rigid block's acceleration
 is linear in tan phi). Each run is 0.8 s. CSV, if given, gets a row per
-run (h, phi, acceleration, the rigid block's, slip at the end)."""
+run (h, phi, acceleration, the rigid block's, slip at the end, CPU and
+wall seconds)."""
 import csv
 import math
 import os
+import resource
 import subprocess
 import sys
 import time
@@ -93,12 +95,18 @@ subsection Output
   set Progress = false
 end
 """)
+    def cpu():
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return r.ru_utime + r.ru_stime
+
+    c0, t0 = cpu(), time.time()
     subprocess.run([fdem, "--threads", "1", "--overwrite", prm], check=True,
                    stdout=subprocess.DEVNULL)
+    cost = (cpu() - c0, time.time() - t0)
     with open(os.path.join(work, name, "joints.csv")) as f:
         rows = list(csv.DictReader(f))
     slip = float(rows[-1]["joint mean slip"]) - float(rows[0]["joint mean slip"])
-    return fitted_acceleration(rows), slip
+    return fitted_acceleration(rows), slip, cost
 
 
 def main():
@@ -114,7 +122,7 @@ def main():
     a_lo = a_hi = None
     for _ in range(int(n)):
         mid = 0.5 * (lo + hi)
-        a, slip = trial(fdem, mid, work)
+        a, slip, (cpu_s, wall_s) = trial(fdem, mid, work)
         print(f"phi_p = {mid:.4f} deg: acceleration {1000 * a:.1f} mm/s^2 "
               f"(rigid block {1000 * rigid_acceleration(mid):.1f}), slip "
               f"{1000 * slip:.2f} mm: {'slides' if a > 0 else 'stays'}",
@@ -126,9 +134,10 @@ def main():
                 if new:
                     w.writerow(["h_block", "h_near", "h_far", "phi",
                                 "acceleration", "rigid_acceleration",
-                                "slip_end"])
+                                "slip_end", "cpu_s", "wall_s"])
                 w.writerow([hb, hn, hf, f"{mid:.5f}", f"{a:.6g}",
-                            f"{rigid_acceleration(mid):.6g}", f"{slip:.6g}"])
+                            f"{rigid_acceleration(mid):.6g}", f"{slip:.6g}",
+                            f"{cpu_s:.1f}", f"{wall_s:.1f}"])
         if a > 0:
             lo, a_lo = mid, a
         else:

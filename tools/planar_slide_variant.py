@@ -13,6 +13,7 @@ it says; its output goes to output/variants/NAME/. The functions are used
 by tools/planar_slide_convergence.py as well."""
 import csv
 import os
+import resource
 import subprocess
 import sys
 import time
@@ -57,13 +58,22 @@ def write_scene(name, case, mesh=None, safety=None, end_time=None,
     return prm
 
 
-def run(fdem, prm, threads=None):
-    """Runs fdem on PRM; returns (wall seconds, CompletedProcess)."""
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def run(fdem, prm, threads=None, cpu=None):
+    """Runs fdem on PRM; returns (wall seconds, CompletedProcess). CPU, a
+    dict, gets the run's CPU seconds (user + system) under "seconds": on a
+    shared machine the measure of cost that the load does not inflate."""
     cmd = [fdem, "--overwrite"]
     if threads:
         cmd += ["--threads", str(threads)]
-    t0 = time.time()
+    t0, c0 = time.time(), children_cpu()
     done = subprocess.run(cmd + [prm], capture_output=True, text=True)
+    if cpu is not None:
+        cpu["seconds"] = children_cpu() - c0
     return time.time() - t0, done
 
 
@@ -76,6 +86,31 @@ def value_at(rows, column, t):
     """The column's value in the row whose time is nearest to t."""
     best = min(rows, key=lambda r: abs(float(r["time"]) - t))
     return float(best[column])
+
+
+def block_displacement(out, t, dip=25.0):
+    """Displacement [m] of the block down the joint (dip deg) at time t: of
+    the centroid of the largest fragment of the block (parent 0) in
+    OUT/trajectories.csv. The joint's 'mean slip' is the slip accumulated
+    at the joint points (a point that slips back and forth counts both
+    ways), so the block's own displacement is what compares with a rigid
+    block (Newmark) and with the paper."""
+    import math
+    rows = read_csv(os.path.join(out, "trajectories.csv"))
+    by = {}
+    for r in rows:
+        if int(float(r["parent"])) != 0:
+            continue
+        tt = float(r["time"])
+        if tt not in by or float(r["mass"]) > float(by[tt]["mass"]):
+            by[tt] = r
+    times = sorted(by)
+    first = by[times[0]]
+    at = by[min(times, key=lambda q: abs(q - t))]
+    dx = float(at["cx"]) - float(first["cx"])
+    dy = float(at["cy"]) - float(first["cy"])
+    c, s = math.cos(math.radians(dip)), math.sin(math.radians(dip))
+    return -(dx * c + dy * s)
 
 
 def main():
