@@ -34,7 +34,8 @@ libs=$(tr ' ' '\n' < build/CMakeFiles/fdem.dir/link.txt |
 # HDF5 and Gmsh are used from the installed libraries.
 flags="-std=c++17 -O1 -g -fno-omit-frame-pointer -DBOOST_NO_AUTO_PTR -DNDEBUG"
 san="address,undefined,float-cast-overflow"
-parser="source/scene/parameters.cc source/scene/contact_parameters.cc
+parser="source/scene/parameters.cc source/scene/parameters_bodies.cc
+  source/scene/parameters_run.cc source/scene/contact_parameters.cc
   source/scene/scene_includes.cc source/scene/plausibility.cc"
 export ASAN_OPTIONS=detect_leaks=0:quarantine_size_mb=64:malloc_context_size=10
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -44,7 +45,8 @@ for t in $targets; do
     mesh)
       sources="source/scene/mesh_reader.cc source/scene/mesh_process.cc"
       max_len=8192 ;;
-    record) sources="source/scene/time_history.cc source/base/warnings.cc" max_len=8192 ;;
+    record) sources="source/scene/time_history.cc source/scene/record_reader.cc
+      source/base/warnings.cc" max_len=8192 ;;
     checkpoint)
       sources="source/base/checkpoint.cc source/driver/checkpoint_parameters.cc $parser"
       max_len=131072 ;;
