@@ -40,9 +40,12 @@ endif()
 # The continuum and cohesive forces go onto the nodes straight on one
 # thread and through a buffer on several: without contraction into fused
 # multiply-adds both ways round the same, so the results stay bit-identical
-# across thread counts (tests/core/threads_determinism).
+# across thread counts (tests/core/threads_determinism). Their set-up files
+# are compiled the same way, so that what they compute (penalties,
+# strengths, lumped masses) is rounded as before they were split off.
 set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/source/discrete/cohesive_interfaces.cc
+  ${CMAKE_SOURCE_DIR}/source/discrete/cohesive_interfaces_setup.cc
   ${CMAKE_SOURCE_DIR}/source/fe/continuum_forces.cc
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
