@@ -47,6 +47,7 @@ set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/source/discrete/cohesive_interfaces.cc
   ${CMAKE_SOURCE_DIR}/source/discrete/cohesive_interfaces_setup.cc
   ${CMAKE_SOURCE_DIR}/source/fe/continuum_forces.cc
+  ${CMAKE_SOURCE_DIR}/source/fe/continuum_forces_setup.cc
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # The per-step kernels gain from -O3 over deal.II's -O2.
