@@ -13,81 +13,135 @@ namespace fdem::study
 {
   namespace fs = std::filesystem;
 
+  namespace
+  {
+    // The base scene's relative paths, made absolute so that a member's
+    // scene in its own folder reads the same files.
+    std::vector<Entry>
+    absolute_path_entries(const Parameters &base)
+    {
+      std::vector<Entry> path_entries;
+      const auto         absolute = [&](const std::string &p) {
+        return fs::absolute(base.resolve(p)).lexically_normal().string();
+      };
+      path_entries.emplace_back("Scene/Mesh file",
+                                absolute(base.scene.mesh_file));
+      for (const auto &b : base.boundaries)
+        for (unsigned int d = 0; d < 2; ++d)
+          if (b.ground_motion[d].given && !b.ground_motion[d].spec.file.empty())
+            path_entries.emplace_back("Boundary " + b.name + "/Ground motion " +
+                                        "xy"[d] + "/File",
+                                      absolute(b.ground_motion[d].spec.file));
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          const auto &g = base.seismic_source.ground_motion[d];
+          if (g.given && !g.spec.file.empty())
+            path_entries.emplace_back(std::string("Seismic source/Ground "
+                                                  "motion ") +
+                                        "xy"[d] + "/File",
+                                      absolute(g.spec.file));
+        }
+      return path_entries;
+    }
+
+    // A record of the study and its intensity measures.
+    RecordInfo
+    read_record(const StudyParameters     &prm,
+                const std::string         &r,
+                const std::vector<double> &periods)
+    {
+      RecordInfo info;
+      info.file = fs::absolute(prm.resolve(r)).lexically_normal().string();
+      info.name = fs::path(r).stem().string();
+      try
+        {
+          const auto units = units_from_string(prm.record_units);
+          const auto a     = prm.record_format == "AT2" ?
+                               TimeHistory::from_at2_file(info.file, 1, units) :
+                               TimeHistory::from_csv_file(info.file, 1, units);
+          info.im          = analysis::intensity_measures(a);
+          info.sa =
+            analysis::spectral_ordinate(a, prm.period, prm.damping_ratio).psa;
+          info.spectrum =
+            analysis::response_spectrum(a, periods, prm.damping_ratio);
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(prm.file + ": entry 'Study/Records': " + e.what());
+        }
+      const double im =
+        prm.scale_by == StudyParameters::ScaleBy::pga ? info.im.pga :
+        prm.scale_by == StudyParameters::ScaleBy::pgv ? info.im.pgv :
+        prm.scale_by == StudyParameters::ScaleBy::sa  ? info.sa :
+                                                        1.;
+      if (!(im > 0))
+        throw InputError(prm.file + ": record " + info.file + " has " +
+                         prm.scale_name() + " = 0 and cannot be scaled");
+      return info;
+    }
+
+    // Every combination of the sweeps' values, the first sweep outermost.
+    std::vector<std::vector<std::string>>
+    sweep_combinations(const std::vector<Sweep> &sweeps)
+    {
+      std::vector<std::vector<std::string>> combos(1);
+      for (const auto &s : sweeps)
+        {
+          std::vector<std::vector<std::string>> next;
+          for (const auto &c : combos)
+            for (const auto &v : s.values)
+              {
+                next.push_back(c);
+                next.back().push_back(v);
+              }
+          combos = next;
+        }
+      return combos;
+    }
+
+    // The scale factor of a member's record at its level, and the entries
+    // that give the record as the scene's input.
+    void
+    set_record(const StudyParameters &prm, const RecordInfo &rec, Member &m)
+    {
+      const double g = standard_gravity;
+      switch (prm.scale_by)
+        {
+          case StudyParameters::ScaleBy::pga:
+            m.factor = m.level * g / rec.im.pga;
+            break;
+          case StudyParameters::ScaleBy::pgv:
+            m.factor = m.level / rec.im.pgv;
+            break;
+          case StudyParameters::ScaleBy::sa:
+            m.factor = m.level * g / rec.sa;
+            break;
+          default:
+            m.factor = m.level;
+        }
+      const auto &in = prm.record_input;
+      m.entries.emplace_back(in + "/Type", prm.record_format);
+      m.entries.emplace_back(in + "/File", rec.file);
+      m.entries.emplace_back(in + "/Units", prm.record_units);
+      m.entries.emplace_back(in + "/Scale", exact(m.factor));
+      m.entries.emplace_back(in + "/Quantity", "acceleration");
+    }
+  } // namespace
+
   Study::Study(const std::string &file)
       : prm(StudyParameters::from_file(file))
   {
-    base_file = prm.resolve(prm.base_scene);
-    base      = Parameters::from_file(base_file);
-    // The base scene's relative paths, made absolute so that a member's
-    // scene in its own folder reads the same files.
-    const auto absolute = [&](const std::string &p) {
-      return fs::absolute(base.resolve(p)).lexically_normal().string();
-    };
-    path_entries.emplace_back("Scene/Mesh file",
-                              absolute(base.scene.mesh_file));
-    for (const auto &b : base.boundaries)
-      for (unsigned int d = 0; d < 2; ++d)
-        if (b.ground_motion[d].given && !b.ground_motion[d].spec.file.empty())
-          path_entries.emplace_back("Boundary " + b.name + "/Ground motion " +
-                                      "xy"[d] + "/File",
-                                    absolute(b.ground_motion[d].spec.file));
-    for (unsigned int d = 0; d < 2; ++d)
-      {
-        const auto &g = base.seismic_source.ground_motion[d];
-        if (g.given && !g.spec.file.empty())
-          path_entries.emplace_back(std::string("Seismic source/Ground "
-                                                "motion ") +
-                                      "xy"[d] + "/File",
-                                    absolute(g.spec.file));
-      }
+    base_file    = prm.resolve(prm.base_scene);
+    base         = Parameters::from_file(base_file);
+    path_entries = absolute_path_entries(base);
 
     // The records and their intensity measures.
     const auto periods = analysis::log_spaced_periods(0.02, 5, 50);
     for (const auto &r : prm.records)
-      {
-        RecordInfo info;
-        info.file = fs::absolute(prm.resolve(r)).lexically_normal().string();
-        info.name = fs::path(r).stem().string();
-        try
-          {
-            const auto units = units_from_string(prm.record_units);
-            const auto a     = prm.record_format == "AT2" ?
-                                 TimeHistory::from_at2_file(info.file, 1, units) :
-                                 TimeHistory::from_csv_file(info.file, 1, units);
-            info.im          = analysis::intensity_measures(a);
-            info.sa =
-              analysis::spectral_ordinate(a, prm.period, prm.damping_ratio).psa;
-            info.spectrum =
-              analysis::response_spectrum(a, periods, prm.damping_ratio);
-          }
-        catch (const std::exception &e)
-          {
-            throw InputError(prm.file + ": entry 'Study/Records': " + e.what());
-          }
-        const double im =
-          prm.scale_by == StudyParameters::ScaleBy::pga ? info.im.pga :
-          prm.scale_by == StudyParameters::ScaleBy::pgv ? info.im.pgv :
-          prm.scale_by == StudyParameters::ScaleBy::sa  ? info.sa :
-                                                          1.;
-        if (!(im > 0))
-          throw InputError(prm.file + ": record " + info.file + " has " +
-                           prm.scale_name() + " = 0 and cannot be scaled");
-        records_.push_back(info);
-      }
+      records_.push_back(read_record(prm, r, periods));
 
     // Members: records x levels x sweep values x realizations.
-    std::vector<std::vector<std::string>> combos(1);
-    for (const auto &s : prm.sweeps)
-      {
-        std::vector<std::vector<std::string>> next;
-        for (const auto &c : combos)
-          for (const auto &v : s.values)
-            {
-              next.push_back(c);
-              next.back().push_back(v);
-            }
-        combos = next;
-      }
+    const auto combos    = sweep_combinations(prm.sweeps);
     const int  n_records = std::max<int>(1, records_.size());
     const auto n_levels  = records_.empty() ? 1 : prm.levels.size();
     const auto n_total =
@@ -111,30 +165,9 @@ namespace fdem::study
                                prm.overrides.end());
               if (!records_.empty())
                 {
-                  const auto &rec = records_[r];
-                  m.record        = r;
-                  m.level         = prm.levels[l];
-                  const double g  = standard_gravity;
-                  switch (prm.scale_by)
-                    {
-                      case StudyParameters::ScaleBy::pga:
-                        m.factor = m.level * g / rec.im.pga;
-                        break;
-                      case StudyParameters::ScaleBy::pgv:
-                        m.factor = m.level / rec.im.pgv;
-                        break;
-                      case StudyParameters::ScaleBy::sa:
-                        m.factor = m.level * g / rec.sa;
-                        break;
-                      default:
-                        m.factor = m.level;
-                    }
-                  const auto &in = prm.record_input;
-                  m.entries.emplace_back(in + "/Type", prm.record_format);
-                  m.entries.emplace_back(in + "/File", rec.file);
-                  m.entries.emplace_back(in + "/Units", prm.record_units);
-                  m.entries.emplace_back(in + "/Scale", exact(m.factor));
-                  m.entries.emplace_back(in + "/Quantity", "acceleration");
+                  m.record = r;
+                  m.level  = prm.levels[l];
+                  set_record(prm, records_[r], m);
                 }
               for (unsigned int s = 0; s < prm.sweeps.size(); ++s)
                 m.entries.emplace_back(prm.sweeps[s].entry, combo[s]);
@@ -148,9 +181,14 @@ namespace fdem::study
               m.entries.emplace_back("Output/Progress", "false");
               members_.push_back(m);
             }
+    check_member_scenes();
+  }
 
-    // Every member's scene must parse: a misspelt sweep entry or a bad
-    // value stops the study here, before any run.
+  // Every member's scene must parse: a misspelt sweep entry or a bad value
+  // stops the study here, before any run.
+  void
+  Study::check_member_scenes() const
+  {
     for (const auto &m : members_)
       {
         try

@@ -195,6 +195,10 @@ namespace fdem::study
     write_fragility() const;
 
   private:
+    // Parses every member's scene (input errors before any run).
+    void
+    check_member_scenes() const;
+
     StudyParameters         prm;
     Parameters              base;
     std::string             base_file; // absolute
