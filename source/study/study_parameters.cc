@@ -18,10 +18,11 @@ namespace fdem::study
 
   namespace
   {
+    // What the members start from: the base scene, the output folder, the
+    // records and how they are scaled.
     void
-    declare(ParameterHandler &prm)
+    declare_inputs(ParameterHandler &prm)
     {
-      prm.enter_subsection("Study");
       prm.declare_entry("Name",
                         "",
                         Patterns::Anything(),
@@ -76,6 +77,13 @@ namespace fdem::study
                         "0.05",
                         Patterns::Double(0, 0.99),
                         "Damping ratio [-] of the response spectra.");
+    }
+
+    // What makes the members: the levels, sweeps, overrides and
+    // realizations.
+    void
+    declare_members(ParameterHandler &prm)
+    {
       prm.declare_entry("Levels",
                         "1",
                         Patterns::List(Patterns::Double(0), 1),
@@ -108,6 +116,13 @@ namespace fdem::study
                         "1",
                         Patterns::Integer(0),
                         "Seed of realization 0.");
+    }
+
+    // What the table reports: the failure criteria, the run-out, the crest
+    // probe.
+    void
+    declare_results(ParameterHandler &prm)
+    {
       prm.declare_entry("Failure slip",
                         "0.1",
                         Patterns::Double(0),
@@ -136,6 +151,15 @@ namespace fdem::study
                         Patterns::Anything(),
                         "A probe of the scene (Probes/Names) whose peak "
                         "acceleration goes into the table; empty: none.");
+    }
+
+    void
+    declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Study");
+      declare_inputs(prm);
+      declare_members(prm);
+      declare_results(prm);
       prm.leave_subsection();
     }
   } // namespace
@@ -188,6 +212,74 @@ namespace fdem::study
     return sweeps;
   }
 
+  namespace
+  {
+    // Parses the study file strictly; deal.II's message without its stack
+    // trace.
+    void
+    parse_file(ParameterHandler &prm, const std::string &file)
+    {
+      try
+        {
+          std::ifstream in(file);
+          if (!in)
+            throw InputError("cannot open the study file");
+          prm.parse_input(in, file, "", false);
+        }
+      catch (const InputError &e)
+        {
+          throw InputError(file + ": " + e.what());
+        }
+      catch (const std::exception &e)
+        {
+          std::string msg  = e.what();
+          const auto  info = msg.find("Additional information:");
+          if (info != std::string::npos)
+            msg = msg.substr(info + 23);
+          const auto stack = msg.find("Stacktrace");
+          if (stack != std::string::npos)
+            msg = msg.substr(0, stack);
+          msg.erase(std::remove(msg.begin(), msg.end(), '\n'), msg.end());
+          throw InputError(file + ": " + trim(msg));
+        }
+    }
+
+    // 'Subsection/.../Entry = value; ...'.
+    std::vector<Entry>
+    parse_overrides(const std::string &text)
+    {
+      std::vector<Entry> overrides;
+      for (const auto &item : split(text, ';'))
+        {
+          const auto eq = item.find('=');
+          if (eq == std::string::npos)
+            throw InputError("override '" + item +
+                             "': expected 'Subsection/.../Entry = value'");
+          overrides.emplace_back(trim(item.substr(0, eq)),
+                                 trim(item.substr(eq + 1)));
+        }
+      return overrides;
+    }
+
+    // The entries that only make sense together.
+    void
+    check_consistent(const StudyParameters &p, const std::string &scale)
+    {
+      const auto where = [&](const std::string &entry) {
+        return p.file + ": entry 'Study/" + entry + "'";
+      };
+      if (p.realizations > 1 && p.seed_entries.empty())
+        throw InputError(where("Realizations") +
+                         " > 1 needs 'Seed entries': otherwise every "
+                         "realization is the same run");
+      if (!p.records.empty() && p.record_input.empty())
+        throw InputError(where("Record input") + " is empty");
+      if (p.records.empty() && p.scale_by != StudyParameters::ScaleBy::factor)
+        throw InputError(where("Scale by") + " = " + scale +
+                         " needs 'Records' to scale");
+    }
+  } // namespace
+
   StudyParameters
   StudyParameters::from_file(const std::string &file)
   {
@@ -196,30 +288,7 @@ namespace fdem::study
     p.base_dir = fs::absolute(file).parent_path().string();
     ParameterHandler prm;
     declare(prm);
-    try
-      {
-        std::ifstream in(file);
-        if (!in)
-          throw InputError("cannot open the study file");
-        prm.parse_input(in, file, "", false);
-      }
-    catch (const InputError &e)
-      {
-        throw InputError(file + ": " + e.what());
-      }
-    catch (const std::exception &e)
-      {
-        std::string msg = e.what();
-        // deal.II's message without its stack trace.
-        const auto info = msg.find("Additional information:");
-        if (info != std::string::npos)
-          msg = msg.substr(info + 23);
-        const auto stack = msg.find("Stacktrace");
-        if (stack != std::string::npos)
-          msg = msg.substr(0, stack);
-        msg.erase(std::remove(msg.begin(), msg.end(), '\n'), msg.end());
-        throw InputError(file + ": " + trim(msg));
-      }
+    parse_file(prm, file);
     prm.enter_subsection("Study");
     const auto where = [&](const std::string &entry) {
       return file + ": entry 'Study/" + entry + "'";
@@ -259,16 +328,8 @@ namespace fdem::study
       p.levels.push_back(std::stod(l));
     try
       {
-        p.sweeps = parse_sweeps(prm.get("Sweeps"));
-        for (const auto &item : split(prm.get("Overrides"), ';'))
-          {
-            const auto eq = item.find('=');
-            if (eq == std::string::npos)
-              throw InputError("override '" + item +
-                               "': expected 'Subsection/.../Entry = value'");
-            p.overrides.emplace_back(trim(item.substr(0, eq)),
-                                     trim(item.substr(eq + 1)));
-          }
+        p.sweeps    = parse_sweeps(prm.get("Sweeps"));
+        p.overrides = parse_overrides(prm.get("Overrides"));
       }
     catch (const InputError &e)
       {
@@ -283,15 +344,7 @@ namespace fdem::study
     p.runout_bodies   = split(prm.get("Run-out bodies"), ',');
     p.crest_probe     = trim(prm.get("Crest probe"));
     prm.leave_subsection();
-    if (p.realizations > 1 && p.seed_entries.empty())
-      throw InputError(where("Realizations") +
-                       " > 1 needs 'Seed entries': otherwise every "
-                       "realization is the same run");
-    if (!p.records.empty() && p.record_input.empty())
-      throw InputError(where("Record input") + " is empty");
-    if (p.records.empty() && p.scale_by != ScaleBy::factor)
-      throw InputError(where("Scale by") + " = " + scale +
-                       " needs 'Records' to scale");
+    check_consistent(p, scale);
     return p;
   }
 
