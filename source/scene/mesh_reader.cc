@@ -62,6 +62,57 @@ namespace fdem
       }
     };
 
+    // The summed areas of the bounding boxes of the surfaces.
+    double
+    boxes_area(const gmsh::vectorpair &surfaces)
+    {
+      double box_area = 0;
+      for (const auto &[dim, tag] : surfaces)
+        {
+          double x0, y0, z0, x1, y1, z1;
+          gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+          if (std::isfinite(x1 - x0) && std::isfinite(y1 - y0))
+            box_area += (x1 - x0) * (y1 - y0);
+        }
+      return box_area;
+    }
+
+    // Adds the 1-D mesh segments of a boundary curve (a negative tag: the
+    // curve reversed) to the signed area and the length of its surface;
+    // returns their number and sets the shortest segment.
+    unsigned long
+    add_segments(const int tag, double &area, double &length, double &shortest)
+    {
+      std::vector<std::size_t> tags;
+      std::vector<double>      xyz, par;
+      gmsh::model::mesh::getNodes(
+        tags, xyz, par, 1, std::abs(tag), true, false);
+      std::map<std::size_t, std::array<double, 2>> at;
+      for (std::size_t k = 0; k < tags.size(); ++k)
+        at[tags[k]] = {{xyz[3 * k], xyz[3 * k + 1]}};
+      std::vector<int>                      types;
+      std::vector<std::vector<std::size_t>> etags, enodes;
+      gmsh::model::mesh::getElements(types, etags, enodes, 1, std::abs(tag));
+      shortest               = std::numeric_limits<double>::max();
+      unsigned long segments = 0;
+      for (std::size_t t = 0; t < types.size(); ++t)
+        for (std::size_t k = 0; k + 1 < enodes[t].size(); k += 2)
+          {
+            const auto ia = at.find(enodes[t][k]);
+            const auto ib = at.find(enodes[t][k + 1]);
+            if (ia == at.end() || ib == at.end())
+              continue;
+            const auto  &a = ia->second, &b = ib->second;
+            const double sign = tag < 0 ? -1 : 1;
+            const double L    = std::hypot(b[0] - a[0], b[1] - a[1]);
+            area += sign * 0.5 * (a[0] * b[1] - b[0] * a[1]);
+            length += L;
+            shortest = std::min(shortest, L);
+            ++segments;
+          }
+      return segments;
+    }
+
     // The number of triangles a .geo file would give, estimated before the
     // 2-D meshing from its meshed boundary: per surface its area over that
     // of an equilateral triangle with the boundary's mean segment length.
@@ -82,15 +133,8 @@ namespace fdem
       gmsh::option::getNumber("Mesh.MeshSizeMin", user_min);
       gmsh::vectorpair surfaces;
       gmsh::model::getEntities(surfaces, 2);
-      double box_area = 0;
-      for (const auto &[dim, tag] : surfaces)
-        {
-          double x0, y0, z0, x1, y1, z1;
-          gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
-          if (std::isfinite(x1 - x0) && std::isfinite(y1 - y0))
-            box_area += (x1 - x0) * (y1 - y0);
-        }
-      held = false;
+      const double box_area = boxes_area(surfaces);
+      held                  = false;
       if (!(box_area > 0))
         return 0;
       double floor = std::sqrt(box_area / (0.25 * std::sqrt(3.) * limit));
@@ -120,34 +164,9 @@ namespace fdem
               unsigned long n = 0;
               for (const auto &[dim, tag] : curves)
                 {
-                  std::vector<std::size_t> tags;
-                  std::vector<double>      xyz, par;
-                  gmsh::model::mesh::getNodes(
-                    tags, xyz, par, 1, std::abs(tag), true, false);
-                  std::map<std::size_t, std::array<double, 2>> at;
-                  for (std::size_t k = 0; k < tags.size(); ++k)
-                    at[tags[k]] = {{xyz[3 * k], xyz[3 * k + 1]}};
-                  std::vector<int>                      types;
-                  std::vector<std::vector<std::size_t>> etags, enodes;
-                  gmsh::model::mesh::getElements(
-                    types, etags, enodes, 1, std::abs(tag));
-                  double        shortest = std::numeric_limits<double>::max();
-                  unsigned long segments = 0;
-                  for (std::size_t t = 0; t < types.size(); ++t)
-                    for (std::size_t k = 0; k + 1 < enodes[t].size(); k += 2)
-                      {
-                        const auto ia = at.find(enodes[t][k]);
-                        const auto ib = at.find(enodes[t][k + 1]);
-                        if (ia == at.end() || ib == at.end())
-                          continue;
-                        const auto  &a = ia->second, &b = ib->second;
-                        const double sign = tag < 0 ? -1 : 1;
-                        const double L = std::hypot(b[0] - a[0], b[1] - a[1]);
-                        area += sign * 0.5 * (a[0] * b[1] - b[0] * a[1]);
-                        length += L;
-                        shortest = std::min(shortest, L);
-                        ++segments;
-                      }
+                  double              shortest = 0;
+                  const unsigned long segments =
+                    add_segments(tag, area, length, shortest);
                   n += segments;
                   if (segments >= 2 && floor > user_min &&
                       shortest <= 1.05 * floor)
@@ -169,32 +188,33 @@ namespace fdem
     }
   } // namespace
 
-  SceneMesh
-  SceneMesh::read_in_this_process(const std::string  &file,
-                                  const unsigned long max_elements)
+  namespace
   {
-    if (!std::ifstream(file))
-      throw InputError(file + ": cannot open the mesh file (entry "
-                              "'Scene/Mesh file')");
-    GmshSession session;
-    try
-      {
-        gmsh::open(file);
-      }
-    catch (...)
-      {
-        const std::string e = GmshSession::errors();
-        throw InputError(file +
-                         ": Gmsh cannot read this file as a mesh or "
-                         "geometry" +
-                         (e.empty() ? std::string() : " (Gmsh: " + e + ")"));
-      }
-    // Gmsh reports some syntax errors of a .geo file and goes on.
-    if (const std::string e = GmshSession::errors(); !e.empty())
-      throw InputError(file + ": Gmsh: " + e);
+    // Opens the file in Gmsh (in the session of the caller).
+    void
+    open_in_gmsh(const std::string &file)
+    {
+      try
+        {
+          gmsh::open(file);
+        }
+      catch (...)
+        {
+          const std::string e = GmshSession::errors();
+          throw InputError(file +
+                           ": Gmsh cannot read this file as a mesh or "
+                           "geometry" +
+                           (e.empty() ? std::string() : " (Gmsh: " + e + ")"));
+        }
+      // Gmsh reports some syntax errors of a .geo file and goes on.
+      if (const std::string e = GmshSession::errors(); !e.empty())
+        throw InputError(file + ": Gmsh: " + e);
+    }
 
     // fdem is plane strain: a mesh with volumes, or off the x-y plane, is
     // not one of its scenes.
+    void
+    check_plane(const std::string &file)
     {
       gmsh::vectorpair volumes;
       gmsh::model::getEntities(volumes, 3);
@@ -225,6 +245,8 @@ namespace fdem
 
     // A .geo file (or a .msh without 2D elements) is meshed here, if the
     // estimate of its size is within the limit.
+    void
+    mesh_if_needed(const std::string &file, const unsigned long max_elements)
     {
       std::vector<int>                      types;
       std::vector<std::vector<std::size_t>> tags, nodes;
@@ -262,24 +284,97 @@ namespace fdem
         }
     }
 
-    SceneMesh                mesh;
-    std::vector<std::size_t> node_tags;
-    std::vector<double>      coord, param;
-    gmsh::model::mesh::getNodes(node_tags, coord, param, -1, -1, true, false);
-    std::map<std::size_t, unsigned int> index_of_tag;
-    for (std::size_t i = 0; i < node_tags.size(); ++i)
-      if (index_of_tag.emplace(node_tags[i], mesh.points.size()).second)
+    // The nodes as points, each Gmsh node tag once; returns the index of
+    // each tag.
+    std::map<std::size_t, unsigned int>
+    read_points(const std::string &file, SceneMesh &mesh)
+    {
+      std::vector<std::size_t> node_tags;
+      std::vector<double>      coord, param;
+      gmsh::model::mesh::getNodes(node_tags, coord, param, -1, -1, true, false);
+      std::map<std::size_t, unsigned int> index_of_tag;
+      for (std::size_t i = 0; i < node_tags.size(); ++i)
+        if (index_of_tag.emplace(node_tags[i], mesh.points.size()).second)
+          {
+            // Coordinates go into bins and casts at set-up: they must be
+            // finite and of a plausible size.
+            const double x = coord[3 * i], y = coord[3 * i + 1];
+            if (!(std::abs(x) <= 1e9 && std::abs(y) <= 1e9))
+              throw InputError(file + ": node " + std::to_string(node_tags[i]) +
+                               " has the coordinates (" + std::to_string(x) +
+                               ", " + std::to_string(y) +
+                               "): expected finite numbers within 1e9 m");
+            mesh.points.push_back({{x, y}});
+          }
+      return index_of_tag;
+    }
+
+    // The cells of a physical group of lines (dim 1) or surfaces (dim 2).
+    SceneMesh::Region
+    read_region(const std::string                         &file,
+                const int                                  dim,
+                const int                                  tag,
+                const std::map<std::size_t, unsigned int> &index_of_tag)
+    {
+      std::string name;
+      gmsh::model::getPhysicalName(dim, tag, name);
+      if (name.empty())
+        name = std::to_string(tag);
+      SceneMesh::Region region;
+      region.name = name;
+      std::vector<int> entities;
+      gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
+      for (const int e : entities)
         {
-          // Coordinates go into bins and casts at set-up: they must be
-          // finite and of a plausible size.
-          const double x = coord[3 * i], y = coord[3 * i + 1];
-          if (!(std::abs(x) <= 1e9 && std::abs(y) <= 1e9))
-            throw InputError(file + ": node " + std::to_string(node_tags[i]) +
-                             " has the coordinates (" + std::to_string(x) +
-                             ", " + std::to_string(y) +
-                             "): expected finite numbers within 1e9 m");
-          mesh.points.push_back({{x, y}});
+          std::vector<int>                      types;
+          std::vector<std::vector<std::size_t>> etags, enodes;
+          gmsh::model::mesh::getElements(types, etags, enodes, dim, e);
+          for (std::size_t t = 0; t < types.size(); ++t)
+            {
+              const unsigned int nn = n_nodes_of_type(types[t]);
+              if (nn == 0 || (dim == 2) != (nn >= 3))
+                throw InputError(
+                  file + ": physical group '" + name +
+                  "' holds elements of Gmsh type " + std::to_string(types[t]) +
+                  "; expected 2-node lines, 3-node triangles or 4-node "
+                  "quadrangles (first order)");
+              for (std::size_t k = 0; k < etags[t].size(); ++k)
+                {
+                  std::vector<unsigned int> cell(nn);
+                  for (unsigned int v = 0; v < nn; ++v)
+                    {
+                      const auto it = index_of_tag.find(enodes[t][nn * k + v]);
+                      if (it == index_of_tag.end())
+                        throw InputError(file + ": element " +
+                                         std::to_string(etags[t][k]) + " of '" +
+                                         name + "' names node " +
+                                         std::to_string(enodes[t][nn * k + v]) +
+                                         ", which the file does not have");
+                      cell[v] = it->second;
+                    }
+                  region.cells.push_back(cell);
+                  region.element_tags.push_back(etags[t][k]);
+                }
+            }
         }
+      return region;
+    }
+  } // namespace
+
+  SceneMesh
+  SceneMesh::read_in_this_process(const std::string  &file,
+                                  const unsigned long max_elements)
+  {
+    if (!std::ifstream(file))
+      throw InputError(file + ": cannot open the mesh file (entry "
+                              "'Scene/Mesh file')");
+    GmshSession session;
+    open_in_gmsh(file);
+    check_plane(file);
+    mesh_if_needed(file, max_elements);
+
+    SceneMesh  mesh;
+    const auto index_of_tag = read_points(file, mesh);
 
     gmsh::vectorpair groups;
     gmsh::model::getPhysicalGroups(groups, -1);
@@ -287,50 +382,8 @@ namespace fdem
       {
         if (dim != 1 && dim != 2)
           continue;
-        std::string name;
-        gmsh::model::getPhysicalName(dim, tag, name);
-        if (name.empty())
-          name = std::to_string(tag);
-        Region region;
-        region.name = name;
-        std::vector<int> entities;
-        gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
-        for (const int e : entities)
-          {
-            std::vector<int>                      types;
-            std::vector<std::vector<std::size_t>> etags, enodes;
-            gmsh::model::mesh::getElements(types, etags, enodes, dim, e);
-            for (std::size_t t = 0; t < types.size(); ++t)
-              {
-                const unsigned int nn = n_nodes_of_type(types[t]);
-                if (nn == 0 || (dim == 2) != (nn >= 3))
-                  throw InputError(
-                    file + ": physical group '" + name +
-                    "' holds elements of Gmsh type " +
-                    std::to_string(types[t]) +
-                    "; expected 2-node lines, 3-node triangles or 4-node "
-                    "quadrangles (first order)");
-                for (std::size_t k = 0; k < etags[t].size(); ++k)
-                  {
-                    std::vector<unsigned int> cell(nn);
-                    for (unsigned int v = 0; v < nn; ++v)
-                      {
-                        const auto it =
-                          index_of_tag.find(enodes[t][nn * k + v]);
-                        if (it == index_of_tag.end())
-                          throw InputError(
-                            file + ": element " + std::to_string(etags[t][k]) +
-                            " of '" + name + "' names node " +
-                            std::to_string(enodes[t][nn * k + v]) +
-                            ", which the file does not have");
-                        cell[v] = it->second;
-                      }
-                    region.cells.push_back(cell);
-                    region.element_tags.push_back(etags[t][k]);
-                  }
-              }
-          }
-        (dim == 2 ? mesh.surfaces : mesh.lines).push_back(std::move(region));
+        (dim == 2 ? mesh.surfaces : mesh.lines)
+          .push_back(read_region(file, dim, tag, index_of_tag));
       }
     if (mesh.surfaces.empty())
       throw InputError(file +
