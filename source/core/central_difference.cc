@@ -50,6 +50,7 @@ namespace fdem
       c->add_forces(s, dt);
   }
 
+  // Long on purpose: the hot loop kept in one piece for the compiler.
   void
   CentralDifference::step(NodalState &s, const double dt, const bool keep)
   {

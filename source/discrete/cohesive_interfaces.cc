@@ -230,6 +230,7 @@ namespace fdem
       }
   }
 
+  // Long on purpose: the hot loop kept in one piece for the compiler.
   template <bool direct>
   void
   CohesiveInterfaces::interface_forces(NodalState       &s,

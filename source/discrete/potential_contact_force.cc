@@ -180,6 +180,7 @@ namespace fdem
     pending.assign(keys.size(), Pending());
   }
 
+  // Long on purpose: the hot loop kept in one piece for the compiler.
   void
   PotentialContactForce::add_forces(NodalState &s, const double dt)
   {

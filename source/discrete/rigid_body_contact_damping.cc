@@ -63,6 +63,7 @@ namespace fdem
     v[1]          = r.vy + r.omega * (P[0] - r.x);
   }
 
+  // Long on purpose: the hot loop kept in one piece for the compiler.
   void
   RigidBodyContactDamping::add_forces(NodalState           &s,
                                       const double          dt,

@@ -95,6 +95,7 @@ namespace fdem
     // and on one thread;
     // with one, cell e writes what it adds to its nodes 0, 1, 2 into
     // slots 3e, 3e + 1, 3e + 2 for gather_forces().
+    // Long on purpose: the hot loop kept in one piece for the compiler.
     template <bool viscous>
     double
     triangle_forces(const ContinuumForces::Block &blk,
