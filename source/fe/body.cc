@@ -103,6 +103,163 @@ namespace fdem
         order[k] = key[k].second;
       return order;
     }
+
+    // The orientation of a region's cells (1 counter-clockwise, -1
+    // clockwise: all are flipped then); a cell that turns against the
+    // others (or has no area) is an inverted element.
+    double
+    orientation(const SceneMesh         &mesh,
+                const SceneMesh::Region &region,
+                const std::string       &where)
+    {
+      double total = 0;
+      for (const auto &c : region.cells)
+        total += signed_area(mesh, c);
+      const double sign  = total >= 0 ? 1. : -1.;
+      const double small = 1e-12 * std::abs(total) / region.cells.size();
+      for (std::size_t k = 0; k < region.cells.size(); ++k)
+        if (sign * signed_area(mesh, region.cells[k]) <= small)
+          {
+            const auto        &p = mesh.points[region.cells[k][0]];
+            std::ostringstream s;
+            s << where << ": element " << region.element_tags[k]
+              << " (first vertex at " << p[0] << ", " << p[1]
+              << ") is inverted or has no area; expected all cells of a body "
+                 "to have the same orientation and a positive area";
+            throw InputError(s.str());
+          }
+      return sign;
+    }
+
+    // The vertices of the body only, numbered as the cells in their order
+    // first reach them (point_vertex and vertex_point of the body).
+    std::vector<dealii::Point<2>>
+    number_vertices(const SceneMesh                &mesh,
+                    const SceneMesh::Region        &region,
+                    const std::vector<std::size_t> &order,
+                    Body                           &body)
+    {
+      auto &point_vertex = body.point_vertex;
+      auto &vertex_point = body.vertex_point;
+      point_vertex.assign(mesh.points.size(),
+                          dealii::numbers::invalid_unsigned_int);
+      std::vector<dealii::Point<2>> vertices;
+      for (const std::size_t k : order)
+        for (const unsigned int p : region.cells[k])
+          if (point_vertex[p] == dealii::numbers::invalid_unsigned_int)
+            {
+              point_vertex[p] = vertices.size();
+              vertex_point.push_back(p);
+              vertices.emplace_back(mesh.points[p][0], mesh.points[p][1]);
+            }
+      return vertices;
+    }
+
+    // The cells in their order for deal.II, turned counter-clockwise.
+    std::vector<dealii::CellData<2>>
+    cell_data(const SceneMesh::Region         &region,
+              const std::vector<std::size_t>  &order,
+              const double                     sign,
+              const bool                       simplex,
+              const std::vector<unsigned int> &point_vertex)
+    {
+      const unsigned int               nv = region.cells[0].size();
+      std::vector<dealii::CellData<2>> cells(region.cells.size());
+      for (std::size_t k = 0; k < region.cells.size(); ++k)
+        {
+          std::vector<unsigned int> c = region.cells[order[k]];
+          if (sign < 0)
+            std::reverse(c.begin(), c.end());
+          cells[k].vertices.resize(nv);
+          if (simplex)
+            for (unsigned int v = 0; v < 3; ++v)
+              cells[k].vertices[v] = point_vertex[c[v]];
+          else
+            {
+              // Gmsh numbers quadrilateral vertices around the cell, deal.II
+              // lexicographically.
+              const unsigned int order[4] = {0, 1, 3, 2};
+              for (unsigned int v = 0; v < 4; ++v)
+                cells[k].vertices[v] = point_vertex[c[order[v]]];
+            }
+          // Remember the element tag through the user index.
+          cells[k].manifold_id = dealii::numbers::flat_manifold_id;
+        }
+      return cells;
+    }
+
+    std::vector<dealii::Point<2>>
+    cell_centres(const std::vector<dealii::CellData<2>> &cells,
+                 const std::vector<dealii::Point<2>>    &vertices)
+    {
+      const unsigned int nv = cells.empty() ? 0 : cells[0].vertices.size();
+      std::vector<dealii::Point<2>> centres(cells.size());
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        {
+          for (const unsigned int v : cells[k].vertices)
+            centres[k] += vertices[v];
+          centres[k] /= nv;
+        }
+      return centres;
+    }
+
+    // Continuous or discontinuous linear elements on triangles, bilinear
+    // ones on quadrilaterals, with their mapping and quadrature.
+    void
+    set_up_fe(Body &body)
+    {
+      auto &fe         = body.fe;
+      auto &mapping    = body.mapping;
+      auto &quadrature = body.quadrature;
+      if (body.simplex)
+        {
+          const dealii::FE_SimplexP<2> p1(1);
+          if (body.discontinuous)
+            fe =
+              std::make_unique<dealii::FESystem<2>>(dealii::FE_SimplexDGP<2>(1),
+                                                    2);
+          else
+            fe = std::make_unique<dealii::FESystem<2>>(p1, 2);
+          mapping    = std::make_unique<dealii::MappingFE<2>>(p1);
+          quadrature = std::make_unique<dealii::QGaussSimplex<2>>(1);
+        }
+      else
+        {
+          fe = std::make_unique<dealii::FESystem<2>>(dealii::FE_Q<2>(1), 2);
+          mapping    = std::make_unique<dealii::MappingQ<2>>(1);
+          quadrature = std::make_unique<dealii::QGauss<2>>(2);
+        }
+    }
+
+    // Numbers the nodes as the cells reach them: a node is identified by
+    // its x DoF.
+    void
+    number_nodes(Body &body, const unsigned int nv)
+    {
+      const auto               &fe = body.fe;
+      std::vector<unsigned int> node_of_dof(
+        body.dof_handler.n_dofs(), dealii::numbers::invalid_unsigned_int);
+      std::vector<dealii::types::global_dof_index> dofs(fe->n_dofs_per_cell());
+      body.cell_nodes.resize(body.triangulation.n_active_cells());
+      for (const auto &cell : body.dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(dofs);
+          auto &cn = body.cell_nodes[cell->active_cell_index()];
+          for (unsigned int v = 0; v < nv; ++v)
+            {
+              const auto dx = dofs[fe->component_to_system_index(0, v)];
+              const auto dy = dofs[fe->component_to_system_index(1, v)];
+              if (node_of_dof[dx] == dealii::numbers::invalid_unsigned_int)
+                {
+                  node_of_dof[dx] = body.node_dof_x.size();
+                  body.node_dof_x.push_back(dx);
+                  body.node_dof_y.push_back(dy);
+                  body.node_vertex.push_back(cell->vertex_index(v));
+                }
+              cn.push_back(node_of_dof[dx]);
+            }
+        }
+    }
   } // namespace
 
   Body::Body(const BodyParameters    &parameters,
@@ -132,24 +289,8 @@ namespace fdem
                        "fracturable bodies need triangles");
 
     // Orientation: the cells of a region must all turn the same way; flip
-    // them all if they turn clockwise. A cell that turns against the others
-    // (or has no area) is an inverted element.
-    double total = 0;
-    for (const auto &c : region.cells)
-      total += signed_area(mesh, c);
-    const double sign  = total >= 0 ? 1. : -1.;
-    const double small = 1e-12 * std::abs(total) / region.cells.size();
-    for (std::size_t k = 0; k < region.cells.size(); ++k)
-      if (sign * signed_area(mesh, region.cells[k]) <= small)
-        {
-          const auto        &p = mesh.points[region.cells[k][0]];
-          std::ostringstream s;
-          s << where << ": element " << region.element_tags[k]
-            << " (first vertex at " << p[0] << ", " << p[1]
-            << ") is inverted or has no area; expected all cells of a body "
-               "to have the same orientation and a positive area";
-          throw InputError(s.str());
-        }
+    // them all if they turn clockwise.
+    const double sign = orientation(mesh, region, where);
 
     // Cells in an order where neighbours in space are near in memory (the
     // mesh's own if it is, else along a Hilbert curve), and vertices and
@@ -160,48 +301,13 @@ namespace fdem
     const std::vector<std::size_t> order = spatial_order(mesh, region.cells);
 
     // Vertices of this body only.
-    point_vertex.assign(mesh.points.size(),
-                        dealii::numbers::invalid_unsigned_int);
-    std::vector<dealii::Point<2>> vertices;
-    for (const std::size_t k : order)
-      for (const unsigned int p : region.cells[k])
-        if (point_vertex[p] == dealii::numbers::invalid_unsigned_int)
-          {
-            point_vertex[p] = vertices.size();
-            vertex_point.push_back(p);
-            vertices.emplace_back(mesh.points[p][0], mesh.points[p][1]);
-          }
-
-    std::vector<dealii::CellData<2>> cells(region.cells.size());
-    for (std::size_t k = 0; k < region.cells.size(); ++k)
-      {
-        std::vector<unsigned int> c = region.cells[order[k]];
-        if (sign < 0)
-          std::reverse(c.begin(), c.end());
-        cells[k].vertices.resize(nv);
-        if (simplex)
-          for (unsigned int v = 0; v < 3; ++v)
-            cells[k].vertices[v] = point_vertex[c[v]];
-        else
-          {
-            // Gmsh numbers quadrilateral vertices around the cell, deal.II
-            // lexicographically.
-            const unsigned int order[4] = {0, 1, 3, 2};
-            for (unsigned int v = 0; v < 4; ++v)
-              cells[k].vertices[v] = point_vertex[c[order[v]]];
-          }
-        // Remember the element tag through the user index.
-        cells[k].manifold_id = dealii::numbers::flat_manifold_id;
-      }
+    const std::vector<dealii::Point<2>> vertices =
+      number_vertices(mesh, region, order, *this);
+    std::vector<dealii::CellData<2>> cells =
+      cell_data(region, order, sign, simplex, point_vertex);
     // Keep the Gmsh tag of each cell: deal.II keeps the order of cells of a
     // coarse mesh, which is checked below through the cell centres.
-    std::vector<dealii::Point<2>> centres(cells.size());
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      {
-        for (const unsigned int v : cells[k].vertices)
-          centres[k] += vertices[v];
-        centres[k] /= nv;
-      }
+    const std::vector<dealii::Point<2>> centres = cell_centres(cells, vertices);
     if (!simplex)
       dealii::GridTools::consistently_order_cells(cells);
     triangulation.create_triangulation(vertices, cells, dealii::SubCellData());
@@ -216,50 +322,11 @@ namespace fdem
         cell_element_tag[k] = region.element_tags[order[k]];
       }
 
-    if (simplex)
-      {
-        const dealii::FE_SimplexP<2> p1(1);
-        if (discontinuous)
-          fe =
-            std::make_unique<dealii::FESystem<2>>(dealii::FE_SimplexDGP<2>(1),
-                                                  2);
-        else
-          fe = std::make_unique<dealii::FESystem<2>>(p1, 2);
-        mapping    = std::make_unique<dealii::MappingFE<2>>(p1);
-        quadrature = std::make_unique<dealii::QGaussSimplex<2>>(1);
-      }
-    else
-      {
-        fe      = std::make_unique<dealii::FESystem<2>>(dealii::FE_Q<2>(1), 2);
-        mapping = std::make_unique<dealii::MappingQ<2>>(1);
-        quadrature = std::make_unique<dealii::QGauss<2>>(2);
-      }
+    set_up_fe(*this);
     dof_handler.reinit(triangulation);
     dof_handler.distribute_dofs(*fe);
 
-    // Number the nodes: a node is identified by its x DoF.
-    std::vector<unsigned int> node_of_dof(
-      dof_handler.n_dofs(), dealii::numbers::invalid_unsigned_int);
-    std::vector<dealii::types::global_dof_index> dofs(fe->n_dofs_per_cell());
-    cell_nodes.resize(triangulation.n_active_cells());
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      {
-        cell->get_dof_indices(dofs);
-        auto &cn = cell_nodes[cell->active_cell_index()];
-        for (unsigned int v = 0; v < nv; ++v)
-          {
-            const auto dx = dofs[fe->component_to_system_index(0, v)];
-            const auto dy = dofs[fe->component_to_system_index(1, v)];
-            if (node_of_dof[dx] == dealii::numbers::invalid_unsigned_int)
-              {
-                node_of_dof[dx] = node_dof_x.size();
-                node_dof_x.push_back(dx);
-                node_dof_y.push_back(dy);
-                node_vertex.push_back(cell->vertex_index(v));
-              }
-            cn.push_back(node_of_dof[dx]);
-          }
-      }
+    number_nodes(*this, nv);
     n_nodes = node_dof_x.size();
   }
 } // namespace fdem
