@@ -4,6 +4,7 @@
 #include <fdem/fe/body.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -44,6 +45,112 @@ namespace fdem
             return 1;
         }
     }
+
+    // The four nodes of the interface on face f of a cell and its
+    // neighbour: the cell's at the face's ends 0 and 1, then the other's,
+    // the ends ordered so that the normal (-t_y, t_x) of the tangent from
+    // end 0 to end 1 points from the cell to the other.
+    template <typename Cell, typename Neighbor>
+    std::array<unsigned int, 4>
+    interface_nodes(const Body        &body,
+                    const Cell        &cell,
+                    const unsigned int f,
+                    const Neighbor    &other)
+    {
+      const auto &na = body.cell_nodes[cell->active_cell_index()];
+      const auto &nb = body.cell_nodes[other->active_cell_index()];
+      // The face's two vertices, and the node of each cell at each.
+      unsigned int ends[2][2];
+      unsigned int vertex[2];
+      for (unsigned int k = 0; k < 2; ++k)
+        {
+          const unsigned int v = cell->face(f)->vertex_index(k);
+          vertex[k]            = k;
+          ends[k][0] = ends[k][1] = 0;
+          for (unsigned int i = 0; i < 3; ++i)
+            {
+              if (cell->vertex_index(i) == v)
+                ends[k][0] = na[i];
+              if (other->vertex_index(i) == v)
+                ends[k][1] = nb[i];
+            }
+        }
+      const auto   p0 = cell->face(f)->vertex(0);
+      const auto   p1 = cell->face(f)->vertex(1);
+      const auto   dc = other->center() - cell->center();
+      const double tx = p1[0] - p0[0], ty = p1[1] - p0[1];
+      if (-ty * dc[0] + tx * dc[1] < 0)
+        std::swap(vertex[0], vertex[1]);
+      return {{body.first_node + ends[vertex[0]][0],
+               body.first_node + ends[vertex[1]][0],
+               body.first_node + ends[vertex[0]][1],
+               body.first_node + ends[vertex[1]][1]}};
+    }
+
+    // The tensile strength and cohesion of an interface, scattered; keeps
+    // the largest ratio of the elastic energy at the peak to G_f (the
+    // softening branch needs G_f above it).
+    std::pair<double, double>
+    scattered_strengths(const FractureParameters &fp,
+                        std::mt19937_64          &gen,
+                        const double              pn,
+                        double                   &worst_ratio,
+                        double                   &worst_required)
+    {
+      const double k        = strength_factor(fp, gen);
+      const double tensile  = k * fp.tensile_strength;
+      const double cohesion = k * fp.cohesion;
+      const double required = 0.5 * tensile * tensile / pn;
+      if (required / fp.mode_I_energy > worst_ratio)
+        {
+          worst_ratio    = required / fp.mode_I_energy;
+          worst_required = required;
+        }
+      return {tensile, cohesion};
+    }
+
+    template <typename State>
+    std::vector<unsigned int>
+    not_broken(const std::vector<State> &state, const State broken)
+    {
+      std::vector<unsigned int> list;
+      for (unsigned int i = 0; i < state.size(); ++i)
+        if (state[i] != broken)
+          list.push_back(i);
+      return list;
+    }
+
+    // The softening branch needs G_f above the elastic energy at the peak.
+    [[noreturn]] void
+    refuse_fracture_energy(const Body &body, const double worst_required)
+    {
+      const auto        &fp = body.parameters.fracture;
+      std::ostringstream msg;
+      msg << "subsection 'Body " << body.parameters.name
+          << "/Fracture': 'Mode I fracture energy' = " << fp.mode_I_energy
+          << " J/m^2 is not above the elastic energy of an interface at "
+             "its peak, f_t^2 / (2 p_n) = "
+          << worst_required
+          << " J/m^2: raise G_f or 'Bond penalty factor', or lower "
+             "'Tensile strength'";
+      throw InputError(msg.str());
+    }
+
+    // The incidence of the buffer slots on their nodes; returns the first
+    // node, from which it numbers them.
+    unsigned int
+    build_incidence(const std::vector<unsigned int> &node_list,
+                    parallel::NodeIncidence         &incidence)
+    {
+      const auto [lo, hi] =
+        std::minmax_element(node_list.begin(), node_list.end());
+      const unsigned int        first_node = node_list.empty() ? 0 : *lo;
+      std::vector<unsigned int> node_of_slot(node_list.size());
+      for (std::size_t j = 0; j < node_list.size(); ++j)
+        node_of_slot[j] = node_list[j] - first_node;
+      incidence.build(node_of_slot, node_list.empty() ? 0 : *hi - *lo + 1);
+      return first_node;
+    }
   } // namespace
 
   void
@@ -71,55 +178,19 @@ namespace fdem
           const auto other = cell->neighbor(f);
           if (other->active_cell_index() < cell->active_cell_index())
             continue;
-          const auto &na = body.cell_nodes[cell->active_cell_index()];
-          const auto &nb = body.cell_nodes[other->active_cell_index()];
-          // The face's two vertices, and the node of each cell at each.
-          unsigned int ends[2][2];
-          unsigned int vertex[2];
-          for (unsigned int k = 0; k < 2; ++k)
-            {
-              const unsigned int v = cell->face(f)->vertex_index(k);
-              vertex[k]            = k;
-              ends[k][0] = ends[k][1] = 0;
-              for (unsigned int i = 0; i < 3; ++i)
-                {
-                  if (cell->vertex_index(i) == v)
-                    ends[k][0] = na[i];
-                  if (other->vertex_index(i) == v)
-                    ends[k][1] = nb[i];
-                }
-            }
-          // Order the ends so that the normal (-t_y, t_x) of the tangent
-          // from end 0 to end 1 points from this cell to the other.
-          const auto   p0 = cell->face(f)->vertex(0);
-          const auto   p1 = cell->face(f)->vertex(1);
-          const auto   dc = other->center() - cell->center();
-          const double tx = p1[0] - p0[0], ty = p1[1] - p0[1];
-          if (-ty * dc[0] + tx * dc[1] < 0)
-            std::swap(vertex[0], vertex[1]);
+          for (const unsigned int n : interface_nodes(body, cell, f, other))
+            node_list.push_back(n);
           const double L = cell->face(f)->measure();
           const double h = (cell->measure() + other->measure()) / L;
-          node_list.push_back(body.first_node + ends[vertex[0]][0]);
-          node_list.push_back(body.first_node + ends[vertex[1]][0]);
-          node_list.push_back(body.first_node + ends[vertex[0]][1]);
-          node_list.push_back(body.first_node + ends[vertex[1]][1]);
           length.push_back(L);
           const double pn = factor * E / h;
           penalty.push_back(pn);
           if (breakable)
             {
-              const double k = strength_factor(fp, gen);
-              tensile.push_back(k * fp.tensile_strength);
-              cohesion.push_back(k * fp.cohesion);
-              // The softening branch needs G_f above the elastic energy at
-              // the peak.
-              const double required =
-                0.5 * tensile.back() * tensile.back() / pn;
-              if (required / fp.mode_I_energy > worst_ratio)
-                {
-                  worst_ratio    = required / fp.mode_I_energy;
-                  worst_required = required;
-                }
+              const auto [t, c] =
+                scattered_strengths(fp, gen, pn, worst_ratio, worst_required);
+              tensile.push_back(t);
+              cohesion.push_back(c);
             }
           else
             {
@@ -144,17 +215,7 @@ namespace fdem
                                cell->neighbor_of_neighbor(f)});
         }
     if (worst_ratio >= 1)
-      {
-        std::ostringstream msg;
-        msg << "subsection 'Body " << body.parameters.name
-            << "/Fracture': 'Mode I fracture energy' = " << fp.mode_I_energy
-            << " J/m^2 is not above the elastic energy of an interface at "
-               "its peak, f_t^2 / (2 p_n) = "
-            << worst_required
-            << " J/m^2: raise G_f or 'Bond penalty factor', or lower "
-               "'Tensile strength'";
-        throw InputError(msg.str());
-      }
+      refuse_fracture_energy(body, worst_required);
 
     const unsigned int n = length.size();
     cracks.resize(n);
@@ -163,19 +224,10 @@ namespace fdem
     previous.resize(2 * n);
     energy_I.resize(n, 0.);
     energy_II.resize(n, 0.);
-    active.clear();
-    for (unsigned int i = 0; i < n; ++i)
-      if (state[i] != broken_state)
-        active.push_back(i);
+    active = not_broken(state, broken_state);
     // The scatter through a buffer: slot 4 i + j holds what interface i
     // adds to its node j; nodes are numbered from first_node.
-    const auto [lo, hi] =
-      std::minmax_element(node_list.begin(), node_list.end());
-    first_node = node_list.empty() ? 0 : *lo;
-    std::vector<unsigned int> node_of_slot(node_list.size());
-    for (std::size_t j = 0; j < node_list.size(); ++j)
-      node_of_slot[j] = node_list[j] - first_node;
-    incidence.build(node_of_slot, node_list.empty() ? 0 : *hi - *lo + 1);
+    first_node = build_incidence(node_list, incidence);
     buffer_x.resize(node_list.size());
     buffer_y.resize(node_list.size());
     // No allocation in the step loop.
