@@ -108,6 +108,164 @@ namespace fdem::analysis
       double slip;
       double velocity;
     };
+
+    // The ground motion between two samples (linear from t_i over dt) and
+    // the block's classical Runge-Kutta step over it.
+    struct Interval
+    {
+      const BlockOnPlane &plane;
+      const double        t_i, ah_0, ah_1, av_0, av_1, dt;
+
+      double
+      a_h(const double t) const
+      {
+        return ah_0 + (ah_1 - ah_0) * (t - t_i) / dt;
+      }
+
+      double
+      a_v(const double t) const
+      {
+        return av_0 + (av_1 - av_0) * (t - t_i) / dt;
+      }
+
+      double
+      rhs(const double t, const double slip) const
+      {
+        return plane.acceleration(slip, a_h(t), a_v(t));
+      }
+
+      // Classical Runge-Kutta step of (u, v) over h from t.
+      State
+      rk4(const double t, const State &s, const double h) const
+      {
+        const double k1v = rhs(t, s.slip);
+        const double k1u = s.velocity;
+        const double k2v = rhs(t + 0.5 * h, s.slip + 0.5 * h * k1u);
+        const double k2u = s.velocity + 0.5 * h * k1v;
+        const double k3v = rhs(t + 0.5 * h, s.slip + 0.5 * h * k2u);
+        const double k3u = s.velocity + 0.5 * h * k2v;
+        const double k4v = rhs(t + h, s.slip + h * k3u);
+        const double k4u = s.velocity + h * k3v;
+        return State{s.slip + h / 6. * (k1u + 2. * k2u + 2. * k3u + k4u),
+                     s.velocity + h / 6. * (k1v + 2. * k2v + 2. * k3v + k4v)};
+      }
+    };
+
+    // The first instant within h_max of t at which the block stops or
+    // loses static stability, by bisection.
+    double
+    time_to_event(const Interval &in,
+                  const double    t,
+                  const State    &state,
+                  const double    h_max,
+                  const double    h_sub)
+    {
+      const auto event = [&](const State &s) {
+        return s.velocity <= 0. || in.plane.static_margin(s.slip) < 0.;
+      };
+      double lo = 0.;
+      double hi = h_max;
+      for (unsigned int k = 0; k < 100 && hi - lo > 1e-15 * h_sub; ++k)
+        {
+          const double mid = 0.5 * (lo + hi);
+          if (event(in.rk4(t, state, mid)))
+            hi = mid;
+          else
+            lo = mid;
+        }
+      return hi;
+    }
+
+    // Follows the block from t to the end t_b of a substep: a block at rest
+    // starts sliding where the excess turns positive, a sliding one is
+    // stepped by Runge-Kutta up to where it stops or fails.
+    void
+    follow_substep(const Interval     &in,
+                   const BlockOnPlane &plane,
+                   double              t,
+                   const double        t_b,
+                   const double        start_tolerance,
+                   const double        h_sub,
+                   State              &state,
+                   bool               &sliding,
+                   NewmarkResult      &result)
+    {
+      while (t < t_b && !result.failed)
+        {
+          if (!sliding)
+            {
+              // At rest the excess is linear in t: find where it turns
+              // positive, if it does in [t, t_b].
+              const double e_0 = plane.excess(state.slip, in.a_h(t), in.a_v(t));
+              const double e_1 =
+                plane.excess(state.slip, in.a_h(t_b), in.a_v(t_b));
+              if (e_0 > start_tolerance)
+                sliding = true;
+              else if (e_1 > start_tolerance)
+                {
+                  t       = std::min(t + (t_b - t) * (-e_0) / (e_1 - e_0), t_b);
+                  sliding = true;
+                }
+              else
+                {
+                  t = t_b;
+                  break;
+                }
+              state.velocity = 0.;
+              if (t >= t_b)
+                break;
+            }
+
+          const State end = in.rk4(t, state, t_b - t);
+          if (end.velocity > 0. && plane.static_margin(end.slip) >= 0.)
+            {
+              state = end;
+              t     = t_b;
+              result.max_relative_velocity =
+                std::max(result.max_relative_velocity, state.velocity);
+              continue;
+            }
+
+          // The block stops or loses static stability inside the step.
+          const double hi       = time_to_event(in, t, state, t_b - t, h_sub);
+          const State  at_event = in.rk4(t, state, hi);
+          t += hi;
+          if (plane.static_margin(at_event.slip) < 0.)
+            {
+              state               = at_event;
+              result.failed       = true;
+              result.failure_time = t;
+              result.max_relative_velocity =
+                std::max(result.max_relative_velocity, state.velocity);
+            }
+          else
+            {
+              state   = State{at_event.slip, 0.};
+              sliding = false;
+            }
+        }
+    }
+
+    void
+    check_inputs(const SlidingBlock    &block,
+                 const GroundMotion    &motion,
+                 const NewmarkSettings &settings)
+    {
+      if (!(block.joint_angle_deg >= 0. && block.joint_angle_deg < 90.))
+        throw std::invalid_argument(
+          "newmark_sliding_block: the joint angle must be in [0, 90) deg");
+      if (!(motion.time_step > 0.) || motion.horizontal.empty())
+        throw std::invalid_argument(
+          "newmark_sliding_block: need a positive time step and samples");
+      if (!motion.vertical.empty() &&
+          motion.vertical.size() != motion.horizontal.size())
+        throw std::invalid_argument(
+          "newmark_sliding_block: the vertical record must be empty or as "
+          "long as the horizontal one");
+      if (settings.substeps == 0 || !(settings.gravity > 0.))
+        throw std::invalid_argument(
+          "newmark_sliding_block: need substeps > 0 and gravity > 0");
+    }
   } // namespace
 
 
@@ -207,20 +365,7 @@ namespace fdem::analysis
                         const GroundMotion    &motion,
                         const NewmarkSettings &settings)
   {
-    if (!(block.joint_angle_deg >= 0. && block.joint_angle_deg < 90.))
-      throw std::invalid_argument(
-        "newmark_sliding_block: the joint angle must be in [0, 90) deg");
-    if (!(motion.time_step > 0.) || motion.horizontal.empty())
-      throw std::invalid_argument(
-        "newmark_sliding_block: need a positive time step and samples");
-    if (!motion.vertical.empty() &&
-        motion.vertical.size() != motion.horizontal.size())
-      throw std::invalid_argument(
-        "newmark_sliding_block: the vertical record must be empty or as long "
-        "as the horizontal one");
-    if (settings.substeps == 0 || !(settings.gravity > 0.))
-      throw std::invalid_argument(
-        "newmark_sliding_block: need substeps > 0 and gravity > 0");
+    check_inputs(block, motion, settings);
 
     const Record       record(motion, settings.polarity);
     const BlockOnPlane plane(block, settings.gravity);
@@ -261,108 +406,31 @@ namespace fdem::analysis
             break;
           }
 
-        const double t_i  = record.time(i);
-        const double ah_0 = record.horizontal(i);
-        const double ah_1 = record.horizontal(i + 1);
-        const double av_0 = record.vertical(i);
-        const double av_1 = record.vertical(i + 1);
-        const auto   a_h  = [&](const double t) {
-          return ah_0 + (ah_1 - ah_0) * (t - t_i) / motion.time_step;
-        };
-        const auto a_v = [&](const double t) {
-          return av_0 + (av_1 - av_0) * (t - t_i) / motion.time_step;
-        };
-        const auto rhs = [&](const double t, const double slip) {
-          return plane.acceleration(slip, a_h(t), a_v(t));
-        };
-        // Classical Runge-Kutta step of (u, v) over h from t.
-        const auto rk4 = [&](const double t, const State &s, const double h) {
-          const double k1v = rhs(t, s.slip);
-          const double k1u = s.velocity;
-          const double k2v = rhs(t + 0.5 * h, s.slip + 0.5 * h * k1u);
-          const double k2u = s.velocity + 0.5 * h * k1v;
-          const double k3v = rhs(t + 0.5 * h, s.slip + 0.5 * h * k2u);
-          const double k3u = s.velocity + 0.5 * h * k2v;
-          const double k4v = rhs(t + h, s.slip + h * k3u);
-          const double k4u = s.velocity + h * k3v;
-          return State{s.slip + h / 6. * (k1u + 2. * k2u + 2. * k3u + k4u),
-                       s.velocity + h / 6. * (k1v + 2. * k2v + 2. * k3v + k4v)};
-        };
+        const double   t_i  = record.time(i);
+        const double   ah_1 = record.horizontal(i + 1);
+        const Interval in{plane,
+                          t_i,
+                          record.horizontal(i),
+                          ah_1,
+                          record.vertical(i),
+                          record.vertical(i + 1),
+                          motion.time_step};
 
         for (unsigned int j = 0; j < settings.substeps && !result.failed; ++j)
           {
             const double t_b = t_i + (j + 1) * h_sub;
-            double       t   = t_i + j * h_sub;
-            while (t < t_b && !result.failed)
-              {
-                if (!sliding)
-                  {
-                    // At rest the excess is linear in t: find where it turns
-                    // positive, if it does in [t, t_b].
-                    const double e_0 = plane.excess(state.slip, a_h(t), a_v(t));
-                    const double e_1 =
-                      plane.excess(state.slip, a_h(t_b), a_v(t_b));
-                    if (e_0 > start_tolerance)
-                      sliding = true;
-                    else if (e_1 > start_tolerance)
-                      {
-                        t = std::min(t + (t_b - t) * (-e_0) / (e_1 - e_0), t_b);
-                        sliding = true;
-                      }
-                    else
-                      {
-                        t = t_b;
-                        break;
-                      }
-                    state.velocity = 0.;
-                    if (t >= t_b)
-                      break;
-                  }
-
-                const State end = rk4(t, state, t_b - t);
-                if (end.velocity > 0. && plane.static_margin(end.slip) >= 0.)
-                  {
-                    state = end;
-                    t     = t_b;
-                    result.max_relative_velocity =
-                      std::max(result.max_relative_velocity, state.velocity);
-                    continue;
-                  }
-
-                // The block stops or loses static stability inside the step:
-                // bisect for the first instant of either.
-                const auto event = [&](const State &s) {
-                  return s.velocity <= 0. || plane.static_margin(s.slip) < 0.;
-                };
-                double lo = 0.;
-                double hi = t_b - t;
-                for (unsigned int k = 0; k < 100 && hi - lo > 1e-15 * h_sub;
-                     ++k)
-                  {
-                    const double mid = 0.5 * (lo + hi);
-                    if (event(rk4(t, state, mid)))
-                      hi = mid;
-                    else
-                      lo = mid;
-                  }
-                const State at_event = rk4(t, state, hi);
-                t += hi;
-                if (plane.static_margin(at_event.slip) < 0.)
-                  {
-                    state               = at_event;
-                    result.failed       = true;
-                    result.failure_time = t;
-                    result.max_relative_velocity =
-                      std::max(result.max_relative_velocity, state.velocity);
-                  }
-                else
-                  {
-                    state   = State{at_event.slip, 0.};
-                    sliding = false;
-                  }
-              }
+            const double t   = t_i + j * h_sub;
+            follow_substep(in,
+                           plane,
+                           t,
+                           t_b,
+                           start_tolerance,
+                           h_sub,
+                           state,
+                           sliding,
+                           result);
             if (result.failed)
-              store(result.failure_time, a_h(result.failure_time));
+              store(result.failure_time, in.a_h(result.failure_time));
           }
         if (result.failed)
           break;
