@@ -40,6 +40,108 @@ namespace fdem::analysis
         return normal_pdf(z) / normal_cdf(z);
       return -z;
     }
+
+    // The logarithms of the intensities, which must be positive.
+    std::vector<double>
+    log_intensities(const std::vector<double> &intensities)
+    {
+      std::vector<double> lx(intensities.size());
+      for (std::size_t i = 0; i < lx.size(); ++i)
+        {
+          if (!(intensities[i] > 0))
+            throw std::runtime_error("fit_fragility: intensities must be "
+                                     "positive");
+          lx[i] = std::log(intensities[i]);
+        }
+      return lx;
+    }
+
+    // Separation: a finite maximum needs some survival at a larger
+    // intensity than some failure. Without one, the likelihood grows
+    // towards a step (beta -> 0): every failure above every survival, or
+    // they meet only at one intensity (quasi-complete separation).
+    bool
+    separated(const std::vector<double> &lx, const std::vector<bool> &failed)
+    {
+      double max_survived = -HUGE_VAL, min_failed = HUGE_VAL;
+      for (std::size_t i = 0; i < lx.size(); ++i)
+        if (failed[i])
+          min_failed = std::min(min_failed, lx[i]);
+        else
+          max_survived = std::max(max_survived, lx[i]);
+      return !(max_survived > min_failed);
+    }
+
+    // ln L(a, b) of the outcomes, P(failure) = Phi(a + b ln x).
+    double
+    fragility_log_likelihood(const Eigen::Vector2d     &p,
+                             const std::vector<double> &lx,
+                             const std::vector<bool>   &failed)
+    {
+      double L = 0;
+      for (std::size_t i = 0; i < lx.size(); ++i)
+        {
+          const double z = p[0] + p[1] * lx[i];
+          L += failed[i] ? log_normal_cdf(z) : log_normal_cdf(-z);
+        }
+      return L;
+    }
+
+    // Adds the gradient and Hessian of ln L at p.
+    void
+    add_derivatives(const Eigen::Vector2d     &p,
+                    const std::vector<double> &lx,
+                    const std::vector<bool>   &failed,
+                    Eigen::Vector2d           &g,
+                    Eigen::Matrix2d           &H)
+    {
+      for (std::size_t i = 0; i < lx.size(); ++i)
+        {
+          const double    z = p[0] + p[1] * lx[i];
+          Eigen::Vector2d dz(1., lx[i]);
+          // d/dz and d2/dz2 of ln Phi(z) (failed) or ln Phi(-z).
+          double d1, d2;
+          if (failed[i])
+            {
+              const double m = mills(z);
+              d1             = m;
+              d2             = -m * (z + m);
+            }
+          else
+            {
+              const double m = mills(-z);
+              d1             = -m;
+              d2             = -m * (m - z);
+            }
+          g += d1 * dz;
+          H += d2 * dz * dz.transpose();
+        }
+    }
+
+    // Covariance of (a, b) = inverse of minus the Hessian at the maximum,
+    // carried to (ln theta, beta) = (-a / b, 1 / b) by the Jacobian.
+    void
+    set_standard_errors(const Eigen::Vector2d     &p,
+                        const std::vector<double> &lx,
+                        const std::vector<bool>   &failed,
+                        Fragility                 &f)
+    {
+      Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
+      for (std::size_t i = 0; i < lx.size(); ++i)
+        {
+          const double    z  = p[0] + p[1] * lx[i];
+          const double    m  = failed[i] ? mills(z) : mills(-z);
+          const double    d2 = failed[i] ? -m * (z + m) : -m * (m - z);
+          Eigen::Vector2d dz(1., lx[i]);
+          H += d2 * dz * dz.transpose();
+        }
+      const Eigen::Matrix2d cov = (-H).inverse();
+      Eigen::Matrix2d       J;
+      J << -1 / p[1], p[0] / (p[1] * p[1]), 0, -1 / (p[1] * p[1]);
+      const Eigen::Matrix2d c     = J * cov * J.transpose();
+      f.log_median_standard_error = std::sqrt(std::max(c(0, 0), 0.));
+      f.dispersion_standard_error = std::sqrt(std::max(c(1, 1), 0.));
+    }
   } // namespace
 
   double
@@ -91,36 +193,13 @@ namespace fdem::analysis
     if (intensities.size() != failed.size() || intensities.size() < 2)
       throw std::runtime_error("fit_fragility: needs at least 2 runs, one "
                                "outcome per intensity");
-    std::vector<double> lx(intensities.size());
-    for (std::size_t i = 0; i < lx.size(); ++i)
-      {
-        if (!(intensities[i] > 0))
-          throw std::runtime_error("fit_fragility: intensities must be "
-                                   "positive");
-        lx[i] = std::log(intensities[i]);
-      }
-    Fragility f;
-    // Separation: a finite maximum needs some survival at a larger
-    // intensity than some failure. Without one, the likelihood grows
-    // towards a step (beta -> 0): every failure above every survival, or
-    // they meet only at one intensity (quasi-complete separation).
-    double max_survived = -HUGE_VAL, min_failed = HUGE_VAL;
-    for (std::size_t i = 0; i < lx.size(); ++i)
-      if (failed[i])
-        min_failed = std::min(min_failed, lx[i]);
-      else
-        max_survived = std::max(max_survived, lx[i]);
-    if (!(max_survived > min_failed))
+    const std::vector<double> lx = log_intensities(intensities);
+    Fragility                 f;
+    if (separated(lx, failed))
       return f;
 
     const auto log_likelihood = [&](const Eigen::Vector2d &p) {
-      double L = 0;
-      for (std::size_t i = 0; i < lx.size(); ++i)
-        {
-          const double z = p[0] + p[1] * lx[i];
-          L += failed[i] ? log_normal_cdf(z) : log_normal_cdf(-z);
-        }
-      return L;
+      return fragility_log_likelihood(p, lx, failed);
     };
 
     // Start: the median at the mean log intensity, beta from its spread.
@@ -137,27 +216,7 @@ namespace fdem::analysis
       {
         Eigen::Vector2d g = Eigen::Vector2d::Zero();
         Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
-        for (std::size_t i = 0; i < lx.size(); ++i)
-          {
-            const double    z = p[0] + p[1] * lx[i];
-            Eigen::Vector2d dz(1., lx[i]);
-            // d/dz and d2/dz2 of ln Phi(z) (failed) or ln Phi(-z).
-            double d1, d2;
-            if (failed[i])
-              {
-                const double m = mills(z);
-                d1             = m;
-                d2             = -m * (z + m);
-              }
-            else
-              {
-                const double m = mills(-z);
-                d1             = -m;
-                d2             = -m * (m - z);
-              }
-            g += d1 * dz;
-            H += d2 * dz * dz.transpose();
-          }
+        add_derivatives(p, lx, failed, g, H);
         const Eigen::Vector2d step = H.ldlt().solve(-g);
         double                t    = 1;
         Eigen::Vector2d       q    = p + step;
@@ -187,23 +246,7 @@ namespace fdem::analysis
     f.median         = std::exp(-p[0] / p[1]);
     f.log_likelihood = L;
 
-    // Covariance of (a, b) = inverse of minus the Hessian at the maximum,
-    // carried to (ln theta, beta) = (-a / b, 1 / b) by the Jacobian.
-    Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
-    for (std::size_t i = 0; i < lx.size(); ++i)
-      {
-        const double    z  = p[0] + p[1] * lx[i];
-        const double    m  = failed[i] ? mills(z) : mills(-z);
-        const double    d2 = failed[i] ? -m * (z + m) : -m * (m - z);
-        Eigen::Vector2d dz(1., lx[i]);
-        H += d2 * dz * dz.transpose();
-      }
-    const Eigen::Matrix2d cov = (-H).inverse();
-    Eigen::Matrix2d       J;
-    J << -1 / p[1], p[0] / (p[1] * p[1]), 0, -1 / (p[1] * p[1]);
-    const Eigen::Matrix2d c     = J * cov * J.transpose();
-    f.log_median_standard_error = std::sqrt(std::max(c(0, 0), 0.));
-    f.dispersion_standard_error = std::sqrt(std::max(c(1, 1), 0.));
+    set_standard_errors(p, lx, failed, f);
     return f;
   }
 } // namespace fdem::analysis
