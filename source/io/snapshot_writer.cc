@@ -38,6 +38,106 @@ namespace fdem
     write_file_atomically(path, pvd.str());
   }
 
+  namespace
+  {
+    // The fields of a body's snapshot: displacement (from the reference
+    // and from the start of the dynamic run) and velocity per DoF, the
+    // stresses, von Mises, body and fragment per cell.
+    struct BodyFields
+    {
+      dealii::Vector<double> u, v, ud;
+      dealii::Vector<double> sxx, syy, sxy, szz, mises, body, fragment;
+    };
+
+    BodyFields
+    body_fields(const NodalState          &s,
+                const Body                &b,
+                const ContinuumForces     &continuum,
+                const std::vector<double> &x_start,
+                const std::vector<double> &y_start,
+                const Fragments           *fragments)
+    {
+      using namespace dealii;
+      BodyFields f;
+      const auto n = b.dof_handler.n_dofs();
+      f.u.reinit(n);
+      f.v.reinit(n);
+      f.ud.reinit(n);
+      for (unsigned int k = 0; k < b.n_nodes; ++k)
+        {
+          const unsigned int g  = b.first_node + k;
+          const auto         dx = b.node_dof_x[k], dy = b.node_dof_y[k];
+          f.u[dx]  = s.x[g] - s.X[g];
+          f.u[dy]  = s.y[g] - s.Y[g];
+          f.v[dx]  = s.vx[g];
+          f.v[dy]  = s.vy[g];
+          f.ud[dx] = s.x[g] - x_start[g];
+          f.ud[dy] = s.y[g] - y_start[g];
+        }
+      const auto         stress = continuum.cell_stress(s, b.index);
+      const unsigned int nc     = b.triangulation.n_active_cells();
+      for (auto *c :
+           {&f.sxx, &f.syy, &f.sxy, &f.szz, &f.mises, &f.body, &f.fragment})
+        c->reinit(nc);
+      for (unsigned int c = 0; c < nc; ++c)
+        {
+          const auto &t = stress[c];
+          f.sxx[c]      = t[0];
+          f.syy[c]      = t[1];
+          f.sxy[c]      = t[2];
+          f.szz[c]      = t[3];
+          f.mises[c]    = std::sqrt(0.5 * ((t[0] - t[1]) * (t[0] - t[1]) +
+                                        (t[1] - t[3]) * (t[1] - t[3]) +
+                                        (t[3] - t[0]) * (t[3] - t[0])) +
+                                 3 * t[2] * t[2]);
+          f.body[c]     = b.index;
+          f.fragment[c] = fragments ? fragments->cell_fragments(b.index)[c] : 0;
+        }
+      return f;
+    }
+
+    // The body's fields on its mesh, as patches ready to write (the
+    // fields must outlive the call only).
+    std::unique_ptr<dealii::DataOut<2>>
+    body_data_out(const NodalState &s, const Body &b, const BodyFields &f)
+    {
+      using namespace dealii;
+      auto  data_out = std::make_unique<DataOut<2>>();
+      auto &out      = *data_out;
+      out.attach_dof_handler(b.dof_handler);
+      const std::vector<
+        DataComponentInterpretation::DataComponentInterpretation>
+        vec(2, DataComponentInterpretation::component_is_part_of_vector);
+      out.add_data_vector(f.u,
+                          std::vector<std::string>(2, "displacement"),
+                          DataOut<2>::type_dof_data,
+                          vec);
+      out.add_data_vector(f.ud,
+                          std::vector<std::string>(2, "dynamic_displacement"),
+                          DataOut<2>::type_dof_data,
+                          vec);
+      out.add_data_vector(f.v,
+                          std::vector<std::string>(2, "velocity"),
+                          DataOut<2>::type_dof_data,
+                          vec);
+      out.add_data_vector(f.sxx, "stress_xx", DataOut<2>::type_cell_data);
+      out.add_data_vector(f.syy, "stress_yy", DataOut<2>::type_cell_data);
+      out.add_data_vector(f.sxy, "stress_xy", DataOut<2>::type_cell_data);
+      out.add_data_vector(f.szz, "stress_zz", DataOut<2>::type_cell_data);
+      out.add_data_vector(f.mises, "von_mises", DataOut<2>::type_cell_data);
+      out.add_data_vector(f.body, "body", DataOut<2>::type_cell_data);
+      out.add_data_vector(f.fragment, "fragment", DataOut<2>::type_cell_data);
+      // Plot on the reference mesh moved by the displacement: ParaView's
+      // "Warp By Vector" on 'displacement' shows the current shape.
+      out.build_patches(*b.mapping, 1);
+      DataOutBase::VtkFlags flags;
+      flags.time  = s.time;
+      flags.cycle = s.step;
+      out.set_flags(flags);
+      return data_out;
+    }
+  } // namespace
+
   SnapshotWriter::SnapshotWriter(const std::string &directory)
       : directory(directory)
   {
@@ -68,74 +168,13 @@ namespace fdem
     std::snprintf(tag, sizeof(tag), "%05u", index);
     for (const Body *b : bodies)
       {
-        const auto     n = b->dof_handler.n_dofs();
-        Vector<double> u(n), v(n), ud(n);
-        for (unsigned int k = 0; k < b->n_nodes; ++k)
-          {
-            const unsigned int g  = b->first_node + k;
-            const auto         dx = b->node_dof_x[k], dy = b->node_dof_y[k];
-            u[dx]  = s.x[g] - s.X[g];
-            u[dy]  = s.y[g] - s.Y[g];
-            v[dx]  = s.vx[g];
-            v[dy]  = s.vy[g];
-            ud[dx] = s.x[g] - x_start[g];
-            ud[dy] = s.y[g] - y_start[g];
-          }
-        const auto         stress = continuum.cell_stress(s, b->index);
-        const unsigned int nc     = b->triangulation.n_active_cells();
-        Vector<double> sxx(nc), syy(nc), sxy(nc), szz(nc), mises(nc), body(nc),
-          fragment(nc);
-        for (unsigned int c = 0; c < nc; ++c)
-          {
-            const auto &t = stress[c];
-            sxx[c]        = t[0];
-            syy[c]        = t[1];
-            sxy[c]        = t[2];
-            szz[c]        = t[3];
-            mises[c]      = std::sqrt(0.5 * ((t[0] - t[1]) * (t[0] - t[1]) +
-                                        (t[1] - t[3]) * (t[1] - t[3]) +
-                                        (t[3] - t[0]) * (t[3] - t[0])) +
-                                 3 * t[2] * t[2]);
-            body[c]       = b->index;
-            fragment[c] =
-              fragments ? fragments->cell_fragments(b->index)[c] : 0;
-          }
-        auto  data_out = std::make_unique<DataOut<2>>();
-        auto &out      = *data_out;
-        out.attach_dof_handler(b->dof_handler);
-        const std::vector<
-          DataComponentInterpretation::DataComponentInterpretation>
-          vec(2, DataComponentInterpretation::component_is_part_of_vector);
-        out.add_data_vector(u,
-                            std::vector<std::string>(2, "displacement"),
-                            DataOut<2>::type_dof_data,
-                            vec);
-        out.add_data_vector(ud,
-                            std::vector<std::string>(2, "dynamic_displacement"),
-                            DataOut<2>::type_dof_data,
-                            vec);
-        out.add_data_vector(v,
-                            std::vector<std::string>(2, "velocity"),
-                            DataOut<2>::type_dof_data,
-                            vec);
-        out.add_data_vector(sxx, "stress_xx", DataOut<2>::type_cell_data);
-        out.add_data_vector(syy, "stress_yy", DataOut<2>::type_cell_data);
-        out.add_data_vector(sxy, "stress_xy", DataOut<2>::type_cell_data);
-        out.add_data_vector(szz, "stress_zz", DataOut<2>::type_cell_data);
-        out.add_data_vector(mises, "von_mises", DataOut<2>::type_cell_data);
-        out.add_data_vector(body, "body", DataOut<2>::type_cell_data);
-        out.add_data_vector(fragment, "fragment", DataOut<2>::type_cell_data);
-        // Plot on the reference mesh moved by the displacement: ParaView's
-        // "Warp By Vector" on 'displacement' shows the current shape.
-        out.build_patches(*b->mapping, 1);
-        DataOutBase::VtkFlags flags;
-        flags.time  = s.time;
-        flags.cycle = s.step;
-        out.set_flags(flags);
+        const BodyFields fields =
+          body_fields(s, *b, continuum, x_start, y_start, fragments);
+        auto              data_out = body_data_out(s, *b, fields);
         const std::string name =
           "solution-" + b->parameters.name + "-" + tag + ".vtu";
         std::ostringstream text;
-        out.write_vtu(text);
+        data_out->write_vtu(text);
         write_file_atomically(directory + "/" + name, text.str());
         pieces.push_back(name);
         last = std::move(data_out);
