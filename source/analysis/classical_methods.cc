@@ -55,69 +55,90 @@ namespace fdem
                                                   j.peak_displacement);
   }
 
+  namespace
+  {
+    // The scene's own x input (the seismic source's, else the first
+    // boundary's) as an acceleration every 1 ms up to the end time: the
+    // derivative of its velocity history over each sample interval.
+    analysis::GroundMotion
+    input_record(const Parameters &prm)
+    {
+      analysis::GroundMotion       m;
+      const TimeHistoryParameters *gm = nullptr;
+      if (prm.seismic_source.ground_motion[0].given)
+        gm = &prm.seismic_source.ground_motion[0];
+      for (const auto &b : prm.boundaries)
+        if (!gm && b.ground_motion[0].given)
+          gm = &b.ground_motion[0];
+      if (!gm)
+        throw InputError(prm.file + ": 'Classical methods/Newmark record' "
+                                    "= input, but the scene has no x "
+                                    "ground motion");
+      const auto   v  = make_velocity_history(gm->spec, prm.base_dir);
+      const double dt = 1e-3;
+      const auto   n  = static_cast<unsigned int>(prm.time.end_time / dt);
+      m.time_step     = dt;
+      for (unsigned int i = 0; i <= n; ++i)
+        {
+          const double t = i * dt;
+          m.horizontal.push_back(
+            (v.value(t + 0.5 * dt) - v.value(std::max(0., t - 0.5 * dt))) /
+            (t > 0 ? dt : 0.5 * dt));
+        }
+      return m;
+    }
+
+    // The times and the x velocity of a probe from a probes.csv.
+    void
+    read_probe_velocity(const std::string   &file,
+                        const std::string   &name,
+                        std::vector<double> &t,
+                        std::vector<double> &v)
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw InputError(file + ": cannot read the probes of an earlier run "
+                                "(run the scene first)");
+      std::string header;
+      std::getline(in, header);
+      std::istringstream hs(header);
+      std::string        col;
+      int                k = -1;
+      for (int i = 0; std::getline(hs, col, ','); ++i)
+        if (col == name + "_vx")
+          k = i;
+      if (k < 0)
+        throw InputError(file + ": no column '" + name + "_vx'");
+      std::string line;
+      while (std::getline(in, line))
+        {
+          std::istringstream ls(line);
+          for (int i = 0; std::getline(ls, col, ','); ++i)
+            {
+              if (i == 0)
+                t.push_back(std::stod(col));
+              if (i == k)
+                v.push_back(std::stod(col));
+            }
+        }
+    }
+  } // namespace
+
   analysis::GroundMotion
   ClassicalMethods::record() const
   {
     analysis::GroundMotion m;
     const auto            &name = prm.classical.record;
     if (name == "input")
-      {
-        const TimeHistoryParameters *gm = nullptr;
-        if (prm.seismic_source.ground_motion[0].given)
-          gm = &prm.seismic_source.ground_motion[0];
-        for (const auto &b : prm.boundaries)
-          if (!gm && b.ground_motion[0].given)
-            gm = &b.ground_motion[0];
-        if (!gm)
-          throw InputError(prm.file + ": 'Classical methods/Newmark record' "
-                                      "= input, but the scene has no x "
-                                      "ground motion");
-        const auto   v  = make_velocity_history(gm->spec, prm.base_dir);
-        const double dt = 1e-3;
-        const auto   n  = static_cast<unsigned int>(prm.time.end_time / dt);
-        m.time_step     = dt;
-        for (unsigned int i = 0; i <= n; ++i)
-          {
-            const double t = i * dt;
-            m.horizontal.push_back(
-              (v.value(t + 0.5 * dt) - v.value(std::max(0., t - 0.5 * dt))) /
-              (t > 0 ? dt : 0.5 * dt));
-          }
-        return m;
-      }
+      return input_record(prm);
     // A probe's x velocity from probes.csv of an earlier run: its
     // derivative between samples (the mean acceleration over each CSV
     // interval, which already averages out chatter faster than it),
     // resampled uniformly, then low-pass filtered.
     const std::string file =
       prm.scene.output_directory + "/" + prm.scene.name + "/probes.csv";
-    std::ifstream in(file);
-    if (!in)
-      throw InputError(file + ": cannot read the probes of an earlier run "
-                              "(run the scene first)");
-    std::string header;
-    std::getline(in, header);
-    std::istringstream hs(header);
-    std::string        col;
-    int                k = -1;
-    for (int i = 0; std::getline(hs, col, ','); ++i)
-      if (col == name + "_vx")
-        k = i;
-    if (k < 0)
-      throw InputError(file + ": no column '" + name + "_vx'");
     std::vector<double> t, v;
-    std::string         line;
-    while (std::getline(in, line))
-      {
-        std::istringstream ls(line);
-        for (int i = 0; std::getline(ls, col, ','); ++i)
-          {
-            if (i == 0)
-              t.push_back(std::stod(col));
-            if (i == k)
-              v.push_back(std::stod(col));
-          }
-      }
+    read_probe_velocity(file, name, t, v);
     if (t.size() < 3)
       throw InputError(file + ": fewer than three rows");
     // Resample uniformly (the CSV interval is nearly uniform).
