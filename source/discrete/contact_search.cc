@@ -299,6 +299,187 @@ namespace fdem
     return true;
   }
 
+  namespace
+  {
+    // The nodes of the contact triangles, each once, in the order the
+    // triangles first reach them (rigid points excluded).
+    void
+    watched_nodes(const std::vector<ContactSearch::Triangle> &triangles,
+                  const unsigned int                          n_nodes,
+                  std::vector<unsigned int>                  &moving)
+    {
+      std::vector<bool> seen(n_nodes, false);
+      moving.clear();
+      for (const auto &t : triangles)
+        for (const unsigned int p : t.point)
+          if (p < n_nodes && !seen[p])
+            {
+              seen[p] = true;
+              moving.push_back(p);
+            }
+    }
+
+    // The box of each triangle grown by m (xmin, xmax, ymin, ymax per
+    // triangle), and the bounds and the largest side of them all.
+    struct Extent
+    {
+      double xmin, xmax, ymin, ymax, D;
+    };
+
+    Extent
+    grow_boxes(const ContactSearch &search,
+               const NodalState    &s,
+               const double         m,
+               std::vector<double> &box)
+    {
+      const auto &triangles = search.triangles();
+      double      xmin = std::numeric_limits<double>::max(), ymin = xmin;
+      double      xmax = -xmin, ymax = -xmin, D = 0;
+      for (std::size_t i = 0; i < triangles.size(); ++i)
+        {
+          const double big  = std::numeric_limits<double>::max();
+          double       b[4] = {big, -big, big, -big};
+          const auto  &t    = triangles[i];
+          for (const unsigned int p : t.point)
+            {
+              const double x = search.px(s, p), y = search.py(s, p);
+              b[0] = std::min(b[0], x);
+              b[1] = std::max(b[1], x);
+              b[2] = std::min(b[2], y);
+              b[3] = std::max(b[3], y);
+            }
+          b[0] -= m;
+          b[1] += m;
+          b[2] -= m;
+          b[3] += m;
+          std::copy(b, b + 4, box.begin() + 4 * i);
+          D    = std::max({D, b[1] - b[0], b[3] - b[2]});
+          xmin = std::min(xmin, b[0]);
+          xmax = std::max(xmax, b[1]);
+          ymin = std::min(ymin, b[2]);
+          ymax = std::max(ymax, b[3]);
+        }
+      return {xmin, xmax, ymin, ymax, D};
+    }
+
+    // Bins each box by its centre into the nx x ny cells of size h from
+    // (xmin, ymin): a list per cell (head, next); returns the cell of each.
+    std::vector<unsigned int>
+    bin_boxes(const std::vector<double> &box,
+              const double               xmin,
+              const double               ymin,
+              const double               h,
+              const unsigned int         nx,
+              const unsigned int         ny,
+              std::vector<unsigned int> &head,
+              std::vector<unsigned int> &next)
+    {
+      const std::size_t         nt = box.size() / 4;
+      std::vector<unsigned int> cell_of(nt);
+      for (std::size_t i = 0; i < nt; ++i)
+        {
+          const double       cx = 0.5 * (box[4 * i] + box[4 * i + 1]);
+          const double       cy = 0.5 * (box[4 * i + 2] + box[4 * i + 3]);
+          const unsigned int ix =
+            std::min(nx - 1, static_cast<unsigned int>((cx - xmin) / h));
+          const unsigned int iy =
+            std::min(ny - 1, static_cast<unsigned int>((cy - ymin) / h));
+          cell_of[i]       = iy * nx + ix;
+          next[i]          = head[cell_of[i]];
+          head[cell_of[i]] = i;
+        }
+      return cell_of;
+    }
+
+    // The grid indices of the search are casts of coordinates: a position
+    // that is not finite, or a scene spread over more than 2^31 cells of
+    // the largest box, would be undefined behaviour there. The driver's
+    // per-step guard stops a NaN or Inf before it gets here; this is the
+    // last line.
+    void
+    check_extent(const double xmin,
+                 const double xmax,
+                 const double ymin,
+                 const double ymax,
+                 const double D)
+    {
+      if (!std::isfinite(xmin + xmax + ymin + ymax + D) ||
+          !(D > 0 && (xmax - xmin) <= 1e9 * D && (ymax - ymin) <= 1e9 * D))
+        throw RunError("contact search: the surface triangles span (" +
+                       std::to_string(xmin) + ", " + std::to_string(ymin) +
+                       ") to (" + std::to_string(xmax) + ", " +
+                       std::to_string(ymax) +
+                       ") m, which is not finite or more than 1e9 times the "
+                       "largest triangle: a position is NaN or Inf, or a "
+                       "body has flown off");
+    }
+
+    // Grows the cell size h (from the largest box) while the grid over a
+    // width x height region would have many more cells than the nt
+    // triangles (which keeps the cost linear in nt).
+    void
+    grid_size(const double      width,
+              const double      height,
+              const std::size_t nt,
+              double           &h,
+              unsigned int     &nx,
+              unsigned int     &ny)
+    {
+      for (;;)
+        {
+          nx = static_cast<unsigned int>(width / h) + 1;
+          ny = static_cast<unsigned int>(height / h) + 1;
+          if (double(nx) * ny <= 4. * nt + 64)
+            break;
+          h *= 1.5;
+        }
+    }
+
+    // The pairs of the chunks' lists ordered by first triangle (a
+    // counting sort); returns where the pairs of each first triangle
+    // start.
+    std::vector<unsigned int>
+    sort_by_first(
+      const std::vector<std::vector<std::pair<unsigned int, unsigned int>>>
+                                                         &found,
+      const std::size_t                                   nt,
+      std::vector<std::pair<unsigned int, unsigned int>> &candidates)
+    {
+      std::vector<unsigned int> start(nt + 1, 0);
+      for (const auto &list : found)
+        for (const auto &p : list)
+          ++start[p.first + 1];
+      for (std::size_t i = 0; i < nt; ++i)
+        start[i + 1] += start[i];
+      candidates.resize(start[nt]);
+      std::vector<unsigned int> pos(start.begin(), start.end() - 1);
+      for (const auto &list : found)
+        for (const auto &p : list)
+          candidates[pos[p.first]++] = p;
+      return start;
+    }
+    // Within the run of each first triangle, the pairs by the group of the
+    // second triangle, then by its index (on the threads).
+    void
+    sort_runs_by_group(
+      const std::vector<ContactSearch::Triangle>         &triangles,
+      const std::vector<unsigned int>                    &start,
+      std::vector<std::pair<unsigned int, unsigned int>> &candidates)
+    {
+      const std::size_t nt = start.size() - 1;
+      parallel::for_range(nt, [&](const std::size_t i0, const std::size_t i1) {
+        for (std::size_t i = i0; i < i1; ++i)
+          std::sort(candidates.begin() + start[i],
+                    candidates.begin() + start[i + 1],
+                    [&triangles](const auto &a, const auto &b) {
+                      const std::uint64_t ga = triangles[a.second].group;
+                      const std::uint64_t gb = triangles[b.second].group;
+                      return ga < gb || (ga == gb && a.second < b.second);
+                    });
+      });
+    }
+  } // namespace
+
   void
   ContactSearch::rebuild(const NodalState &s)
   {
@@ -308,19 +489,9 @@ namespace fdem
     candidates_.clear();
 
     // Nodes whose motion is watched.
-    {
-      std::vector<bool> seen(n_nodes, false);
-      moving.clear();
-      for (const auto &t : triangles_)
-        for (const unsigned int p : t.point)
-          if (p < n_nodes && !seen[p])
-            {
-              seen[p] = true;
-              moving.push_back(p);
-            }
-      x_built.resize(moving.size());
-      y_built.resize(moving.size());
-    }
+    watched_nodes(triangles_, n_nodes, moving);
+    x_built.resize(moving.size());
+    y_built.resize(moving.size());
     for (std::size_t k = 0; k < moving.size(); ++k)
       {
         x_built[k] = s.x[moving[k]];
@@ -332,74 +503,20 @@ namespace fdem
     // Boxes grown by half the buffer.
     const double m = 0.5 * buffer;
     box.resize(4 * nt);
-    double xmin = std::numeric_limits<double>::max(), ymin = xmin;
-    double xmax = -xmin, ymax = -xmin, D = 0;
-    for (std::size_t i = 0; i < nt; ++i)
-      {
-        const double big  = std::numeric_limits<double>::max();
-        double       b[4] = {big, -big, big, -big};
-        const auto  &t    = triangles_[i];
-        for (const unsigned int p : t.point)
-          {
-            const double x = px(s, p), y = py(s, p);
-            b[0] = std::min(b[0], x);
-            b[1] = std::max(b[1], x);
-            b[2] = std::min(b[2], y);
-            b[3] = std::max(b[3], y);
-          }
-        b[0] -= m;
-        b[1] += m;
-        b[2] -= m;
-        b[3] += m;
-        std::copy(b, b + 4, box.begin() + 4 * i);
-        D    = std::max({D, b[1] - b[0], b[3] - b[2]});
-        xmin = std::min(xmin, b[0]);
-        xmax = std::max(xmax, b[1]);
-        ymin = std::min(ymin, b[2]);
-        ymax = std::max(ymax, b[3]);
-      }
-    // The grid indices below are casts of coordinates: a position that is
-    // not finite, or a scene spread over more than 2^31 cells of the
-    // largest box, would be undefined behaviour there. The driver's
-    // per-step guard stops a NaN or Inf before it gets here; this is the
-    // last line.
-    if (!std::isfinite(xmin + xmax + ymin + ymax + D) ||
-        !(D > 0 && (xmax - xmin) <= 1e9 * D && (ymax - ymin) <= 1e9 * D))
-      throw RunError("contact search: the surface triangles span (" +
-                     std::to_string(xmin) + ", " + std::to_string(ymin) +
-                     ") to (" + std::to_string(xmax) + ", " +
-                     std::to_string(ymax) +
-                     ") m, which is not finite or more than 1e9 times the "
-                     "largest triangle: a position is NaN or Inf, or a body "
-                     "has flown off");
+    const Extent e    = grow_boxes(*this, s, m, box);
+    const double xmin = e.xmin, xmax = e.xmax, ymin = e.ymin, ymax = e.ymax,
+                 D = e.D;
+    check_extent(xmin, xmax, ymin, ymax, D);
     // Cell size: the largest box, grown if the grid would have many more
     // cells than triangles (which keeps the cost linear in nt).
     double       h  = D;
     unsigned int nx = 1, ny = 1;
-    for (;;)
-      {
-        nx = static_cast<unsigned int>((xmax - xmin) / h) + 1;
-        ny = static_cast<unsigned int>((ymax - ymin) / h) + 1;
-        if (double(nx) * ny <= 4. * nt + 64)
-          break;
-        h *= 1.5;
-      }
+    grid_size(xmax - xmin, ymax - ymin, nt, h, nx, ny);
     const unsigned int none = std::numeric_limits<unsigned int>::max();
     head.assign(std::size_t(nx) * ny, none);
     next.assign(nt, none);
-    std::vector<unsigned int> cell_of(nt);
-    for (std::size_t i = 0; i < nt; ++i)
-      {
-        const double       cx = 0.5 * (box[4 * i] + box[4 * i + 1]);
-        const double       cy = 0.5 * (box[4 * i + 2] + box[4 * i + 3]);
-        const unsigned int ix =
-          std::min(nx - 1, static_cast<unsigned int>((cx - xmin) / h));
-        const unsigned int iy =
-          std::min(ny - 1, static_cast<unsigned int>((cy - ymin) / h));
-        cell_of[i]       = iy * nx + ix;
-        next[i]          = head[cell_of[i]];
-        head[cell_of[i]] = i;
-      }
+    const std::vector<unsigned int> cell_of =
+      bin_boxes(box, xmin, ymin, h, nx, ny, head, next);
     // Centres of two overlapping boxes are less than h apart in x and in
     // y, so the partner is in one of the 3 x 3 cells around. Each chunk of
     // first triangles lists its pairs (on the threads); the order of the
@@ -441,29 +558,9 @@ namespace fdem
     });
     // Order by first triangle (counting sort), then by the group of the
     // second within the short run of each first triangle.
-    std::vector<unsigned int> start(nt + 1, 0);
-    for (const auto &list : found)
-      for (const auto &p : list)
-        ++start[p.first + 1];
-    for (std::size_t i = 0; i < nt; ++i)
-      start[i + 1] += start[i];
-    candidates_.resize(start[nt]);
-    {
-      std::vector<unsigned int> pos(start.begin(), start.end() - 1);
-      for (const auto &list : found)
-        for (const auto &p : list)
-          candidates_[pos[p.first]++] = p;
-    }
-    parallel::for_range(nt, [&](const std::size_t i0, const std::size_t i1) {
-      for (std::size_t i = i0; i < i1; ++i)
-        std::sort(candidates_.begin() + start[i],
-                  candidates_.begin() + start[i + 1],
-                  [this](const auto &a, const auto &b) {
-                    const std::uint64_t ga = triangles_[a.second].group;
-                    const std::uint64_t gb = triangles_[b.second].group;
-                    return ga < gb || (ga == gb && a.second < b.second);
-                  });
-    });
+    const std::vector<unsigned int> start =
+      sort_by_first(found, nt, candidates_);
+    sort_runs_by_group(triangles_, start, candidates_);
   }
 
   void
