@@ -152,6 +152,74 @@ namespace fdem
           done += k;
         }
     }
+
+    // The child: read, send a status byte and the mesh or the message,
+    // and leave without running the parent's exit handlers.
+    [[noreturn]] void
+    read_in_child(const int           fd,
+                  const int           other_end,
+                  const std::string  &file,
+                  const unsigned long max_elements)
+    {
+      ::close(other_end);
+      std::signal(SIGINT, SIG_IGN);
+      std::signal(SIGTERM, SIG_DFL);
+      if (cap_memory)
+        {
+          struct rlimit rl;
+          if (::getrlimit(RLIMIT_AS, &rl) == 0 &&
+              (rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > memory_cap))
+            {
+              rl.rlim_cur = memory_cap;
+              ::setrlimit(RLIMIT_AS, &rl);
+            }
+        }
+      std::string out;
+      try
+        {
+          out = "M" +
+                serialize(SceneMesh::read_in_this_process(file, max_elements));
+        }
+      catch (const InputError &e)
+        {
+          out = std::string("E") + e.what();
+        }
+      catch (const std::bad_alloc &)
+        {
+          out = "E" + file +
+                ": Gmsh ran out of memory reading or meshing it (the cap "
+                "is 8 GB): check the mesh sizes of the file";
+        }
+      catch (const std::exception &e)
+        {
+          out = "E" + file + ": Gmsh failed on it: " + e.what();
+        }
+      catch (...)
+        {
+          out = "E" + file + ": Gmsh failed on it";
+        }
+      write_all(fd, out);
+      ::close(fd);
+      ::_exit(0);
+    }
+
+    // Everything the child sends, up to its end of the pipe.
+    std::string
+    read_all(const int fd)
+    {
+      std::string in;
+      char        buf[65536];
+      for (;;)
+        {
+          const ssize_t k = ::read(fd, buf, sizeof(buf));
+          if (k < 0 && errno == EINTR)
+            continue;
+          if (k <= 0)
+            break;
+          in.append(buf, k);
+        }
+      return in;
+    }
   } // namespace
 
   SceneMesh
@@ -169,60 +237,10 @@ namespace fdem
       }
     if (pid == 0)
       {
-        // The child: read, send a status byte and the mesh or the message,
-        // and leave without running the parent's exit handlers.
-        ::close(fds[0]);
-        std::signal(SIGINT, SIG_IGN);
-        std::signal(SIGTERM, SIG_DFL);
-        if (cap_memory)
-          {
-            struct rlimit rl;
-            if (::getrlimit(RLIMIT_AS, &rl) == 0 &&
-                (rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > memory_cap))
-              {
-                rl.rlim_cur = memory_cap;
-                ::setrlimit(RLIMIT_AS, &rl);
-              }
-          }
-        std::string out;
-        try
-          {
-            out = "M" + serialize(read_in_this_process(file, max_elements));
-          }
-        catch (const InputError &e)
-          {
-            out = std::string("E") + e.what();
-          }
-        catch (const std::bad_alloc &)
-          {
-            out = "E" + file +
-                  ": Gmsh ran out of memory reading or meshing it (the cap "
-                  "is 8 GB): check the mesh sizes of the file";
-          }
-        catch (const std::exception &e)
-          {
-            out = "E" + file + ": Gmsh failed on it: " + e.what();
-          }
-        catch (...)
-          {
-            out = "E" + file + ": Gmsh failed on it";
-          }
-        write_all(fds[1], out);
-        ::close(fds[1]);
-        ::_exit(0);
+        read_in_child(fds[1], fds[0], file, max_elements);
       }
     ::close(fds[1]);
-    std::string in;
-    char        buf[65536];
-    for (;;)
-      {
-        const ssize_t k = ::read(fds[0], buf, sizeof(buf));
-        if (k < 0 && errno == EINTR)
-          continue;
-        if (k <= 0)
-          break;
-        in.append(buf, k);
-      }
+    const std::string in = read_all(fds[0]);
     ::close(fds[0]);
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
