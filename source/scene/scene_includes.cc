@@ -34,6 +34,65 @@ namespace fdem
       return s == std::string::npos ? "" : line.substr(s, e - s + 1);
     }
 
+    // The included file: an absolute name as it is, a relative one
+    // against the folder of the including file, then the working
+    // directory.
+    std::filesystem::path
+    find_included(const std::string           &inc,
+                  const std::filesystem::path &folder,
+                  const std::string           &where)
+    {
+      std::filesystem::path              p(inc);
+      std::vector<std::filesystem::path> tried;
+      if (p.is_absolute())
+        tried.push_back(p);
+      else
+        {
+          tried.push_back(folder / p);
+          tried.push_back(std::filesystem::current_path() / p);
+        }
+      std::error_code ec;
+      for (const auto &t : tried)
+        if (std::filesystem::is_regular_file(t, ec))
+          return t;
+      std::string list;
+      for (const auto &t : tried)
+        list += (list.empty() ? "" : " or ") + t.lexically_normal().string();
+      throw InputError(where + ": no such file (looked for " + list +
+                       "; a relative name is taken against the "
+                       "folder of the including file, then the "
+                       "working directory)");
+    }
+
+    // Refuses a file that includes itself through the chain of includes.
+    void
+    check_not_in_chain(const std::string              &canonical,
+                       const std::vector<std::string> &chain,
+                       const std::string              &where)
+    {
+      for (const auto &c : chain)
+        if (c == canonical)
+          {
+            // Named relative to the working directory where they are
+            // below it.
+            auto shown = [](const std::string &f) {
+              std::error_code e;
+              const auto      r =
+                std::filesystem::relative(f,
+                                          std::filesystem::current_path(),
+                                          e);
+              return e || r.empty() || r.string().rfind("..", 0) == 0 ?
+                       f :
+                       r.string();
+            };
+            std::string cycle;
+            for (const auto &d : chain)
+              cycle += shown(d) + " -> ";
+            throw InputError(where + ": the file includes itself (" + cycle +
+                             shown(canonical) + ")");
+          }
+    }
+
     std::string
     expand(const std::string           &text,
            const std::filesystem::path &folder,
@@ -55,57 +114,11 @@ namespace fdem
           const std::string where = (name.empty() ? "" : name + ", ") +
                                     "line " + std::to_string(line_no) +
                                     ": include " + inc;
-          std::filesystem::path              p(inc);
-          std::vector<std::filesystem::path> tried;
-          if (p.is_absolute())
-            tried.push_back(p);
-          else
-            {
-              tried.push_back(folder / p);
-              tried.push_back(std::filesystem::current_path() / p);
-            }
-          std::filesystem::path found;
-          std::error_code       ec;
-          for (const auto &t : tried)
-            if (std::filesystem::is_regular_file(t, ec))
-              {
-                found = t;
-                break;
-              }
-          if (found.empty())
-            {
-              std::string list;
-              for (const auto &t : tried)
-                list +=
-                  (list.empty() ? "" : " or ") + t.lexically_normal().string();
-              throw InputError(where + ": no such file (looked for " + list +
-                               "; a relative name is taken against the "
-                               "folder of the including file, then the "
-                               "working directory)");
-            }
-          const std::string canonical =
+          const std::filesystem::path found = find_included(inc, folder, where);
+          std::error_code             ec;
+          const std::string           canonical =
             std::filesystem::weakly_canonical(found, ec).string();
-          for (const auto &c : chain)
-            if (c == canonical)
-              {
-                // Named relative to the working directory where they are
-                // below it.
-                auto shown = [](const std::string &f) {
-                  std::error_code e;
-                  const auto      r =
-                    std::filesystem::relative(f,
-                                              std::filesystem::current_path(),
-                                              e);
-                  return e || r.empty() || r.string().rfind("..", 0) == 0 ?
-                           f :
-                           r.string();
-                };
-                std::string cycle;
-                for (const auto &d : chain)
-                  cycle += shown(d) + " -> ";
-                throw InputError(where + ": the file includes itself (" +
-                                 cycle + shown(canonical) + ")");
-              }
+          check_not_in_chain(canonical, chain, where);
           if (chain.size() >= max_depth)
             throw InputError(where + ": more than " +
                              std::to_string(max_depth) +
