@@ -248,6 +248,38 @@ namespace fdem
       ContactParameters::declare_lists(prm);
     }
 
+    // The names of the bodies, boundaries and contact subsections, read
+    // from the scene with everything else skipped.
+    struct NameLists
+    {
+      std::vector<std::string> bodies, boundaries;
+      ContactParameters::Names contact;
+    };
+
+    NameLists
+    read_name_lists(const std::string &text, const std::string &name)
+    {
+      ParameterHandler lists;
+      declare_lists(lists);
+      {
+        std::istringstream in(text);
+        lists.parse_input(in, name, "", true);
+      }
+      NameLists n;
+      lists.enter_subsection("Bodies");
+      n.bodies = get_names(lists, "Names");
+      lists.leave_subsection();
+      lists.enter_subsection("Boundaries");
+      n.boundaries = get_names(lists, "Names");
+      lists.leave_subsection();
+      n.contact = ContactParameters::read_lists(lists);
+      if (n.bodies.empty())
+        throw InputError("entry 'Bodies/Names' is empty: expected the "
+                         "comma-separated names of the bodies (Gmsh "
+                         "physical surfaces)");
+      return n;
+    }
+
     void
     declare_all(ParameterHandler               &prm,
                 const std::vector<std::string> &bodies,
@@ -321,23 +353,10 @@ namespace fdem
         const std::string text = expand_includes(scene_text, p.base_dir, name);
         // First pass: only the lists of names, to know which subsections
         // to declare.
-        ParameterHandler lists;
-        declare_lists(lists);
-        {
-          std::istringstream in(text);
-          lists.parse_input(in, name, "", true);
-        }
-        lists.enter_subsection("Bodies");
-        const auto body_names = get_names(lists, "Names");
-        lists.leave_subsection();
-        lists.enter_subsection("Boundaries");
-        const auto boundary_names = get_names(lists, "Names");
-        lists.leave_subsection();
-        const auto contact_names = ContactParameters::read_lists(lists);
-        if (body_names.empty())
-          throw InputError("entry 'Bodies/Names' is empty: expected the "
-                           "comma-separated names of the bodies (Gmsh "
-                           "physical surfaces)");
+        const NameLists lists          = read_name_lists(text, name);
+        const auto     &body_names     = lists.bodies;
+        const auto     &boundary_names = lists.boundaries;
+        const auto     &contact_names  = lists.contact;
 
         // Second pass: everything, strictly.
         ParameterHandler prm;
