@@ -16,6 +16,79 @@
 
 namespace fdem
 {
+  namespace
+  {
+    // The dashpots of the body's boundary faces on the line's segments:
+    // rho (c_p n n + c_s (I - n n)) per unit length, lumped onto the nodes
+    // by row sums, and the face normals summed the same way; returns the
+    // number of faces.
+    unsigned int
+    lumped_face_dashpots(
+      const Body                                            &body,
+      const std::set<std::pair<unsigned int, unsigned int>> &segments,
+      std::map<unsigned int, NodalDamping>                  &at_node,
+      std::map<unsigned int, std::array<double, 2>>         &normal_at_node)
+    {
+      const auto  &mat = body.parameters.material;
+      const double rho = mat.density;
+      const double cp = mat.p_wave_speed(), cs = mat.s_wave_speed();
+
+      const dealii::QGauss<1> face_quadrature(2);
+      dealii::FEFaceValues<2> fe_face(*body.mapping,
+                                      *body.fe,
+                                      face_quadrature,
+                                      dealii::update_values |
+                                        dealii::update_JxW_values |
+                                        dealii::update_normal_vectors);
+      const auto             &fe      = *body.fe;
+      unsigned int            n_faces = 0;
+      for (const auto &cell : body.dof_handler.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          {
+            if (!cell->at_boundary(f))
+              continue;
+            const auto         face = cell->face(f);
+            const unsigned int p0   = body.vertex_point[face->vertex_index(0)];
+            const unsigned int p1   = body.vertex_point[face->vertex_index(1)];
+            const std::pair<unsigned int, unsigned int> key(std::min(p0, p1),
+                                                            std::max(p0, p1));
+            if (segments.count(key) == 0)
+              continue;
+            ++n_faces;
+            fe_face.reinit(cell, f);
+            const auto &cn = body.cell_nodes[cell->active_cell_index()];
+            for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+              {
+                const auto   n = fe_face.normal_vector(q);
+                const double w = rho * fe_face.JxW(q);
+                // rho (c_p n n + c_s (I - n n)) per unit length.
+                const double dxx = cs + (cp - cs) * n[0] * n[0];
+                const double dxy = (cp - cs) * n[0] * n[1];
+                const double dyy = cs + (cp - cs) * n[1] * n[1];
+                for (unsigned int k = 0; k < cn.size(); ++k)
+                  {
+                    const double N = fe_face.shape_value_component(
+                      fe.component_to_system_index(0, k), q, 0);
+                    if (N == 0)
+                      continue;
+                    const unsigned int node = body.first_node + cn[k];
+                    auto &d = at_node.emplace(node, NodalDamping{node, 0, 0, 0})
+                                .first->second;
+                    // Row-sum lumping of the consistent face matrix: the
+                    // shape functions sum to one on the face.
+                    d.cxx += w * N * dxx;
+                    d.cxy += w * N * dxy;
+                    d.cyy += w * N * dyy;
+                    auto &nn = normal_at_node[node];
+                    nn[0] += w * N * n[0];
+                    nn[1] += w * N * n[1];
+                  }
+              }
+          }
+      return n_faces;
+    }
+  } // namespace
+
   unsigned int
   AbsorbingBoundary::add_faces(const Body                        &body,
                                const SceneMesh::Region           &line,
@@ -28,64 +101,10 @@ namespace fdem
     for (const auto &seg : line.cells)
       segments.insert({std::min(seg[0], seg[1]), std::max(seg[0], seg[1])});
 
-    const auto  &mat = body.parameters.material;
-    const double rho = mat.density;
-    const double cp = mat.p_wave_speed(), cs = mat.s_wave_speed();
-
-    const dealii::QGauss<1>                       face_quadrature(2);
-    dealii::FEFaceValues<2>                       fe_face(*body.mapping,
-                                    *body.fe,
-                                    face_quadrature,
-                                    dealii::update_values |
-                                      dealii::update_JxW_values |
-                                      dealii::update_normal_vectors);
-    const auto                                   &fe = *body.fe;
     std::map<unsigned int, NodalDamping>          at_node;
     std::map<unsigned int, std::array<double, 2>> normal_at_node;
-    unsigned int                                  n_faces = 0;
-    for (const auto &cell : body.dof_handler.active_cell_iterators())
-      for (const unsigned int f : cell->face_indices())
-        {
-          if (!cell->at_boundary(f))
-            continue;
-          const auto         face = cell->face(f);
-          const unsigned int p0   = body.vertex_point[face->vertex_index(0)];
-          const unsigned int p1   = body.vertex_point[face->vertex_index(1)];
-          const std::pair<unsigned int, unsigned int> key(std::min(p0, p1),
-                                                          std::max(p0, p1));
-          if (segments.count(key) == 0)
-            continue;
-          ++n_faces;
-          fe_face.reinit(cell, f);
-          const auto &cn = body.cell_nodes[cell->active_cell_index()];
-          for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-            {
-              const auto   n = fe_face.normal_vector(q);
-              const double w = rho * fe_face.JxW(q);
-              // rho (c_p n n + c_s (I - n n)) per unit length.
-              const double dxx = cs + (cp - cs) * n[0] * n[0];
-              const double dxy = (cp - cs) * n[0] * n[1];
-              const double dyy = cs + (cp - cs) * n[1] * n[1];
-              for (unsigned int k = 0; k < cn.size(); ++k)
-                {
-                  const double N = fe_face.shape_value_component(
-                    fe.component_to_system_index(0, k), q, 0);
-                  if (N == 0)
-                    continue;
-                  const unsigned int node = body.first_node + cn[k];
-                  auto &d = at_node.emplace(node, NodalDamping{node, 0, 0, 0})
-                              .first->second;
-                  // Row-sum lumping of the consistent face matrix: the
-                  // shape functions sum to one on the face.
-                  d.cxx += w * N * dxx;
-                  d.cxy += w * N * dxy;
-                  d.cyy += w * N * dyy;
-                  auto &nn = normal_at_node[node];
-                  nn[0] += w * N * n[0];
-                  nn[1] += w * N * n[1];
-                }
-            }
-        }
+    const unsigned int                            n_faces =
+      lumped_face_dashpots(body, segments, at_node, normal_at_node);
 
     auto index = [this](std::shared_ptr<const TimeHistory> h) {
       if (!h)
