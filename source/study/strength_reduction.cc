@@ -49,18 +49,18 @@ namespace fdem::study
     return p;
   }
 
-  StrengthReductionResult
-  strength_reduction(const Parameters                &prm,
-                     const StrengthReductionSettings &settings,
-                     std::ostream                    &out)
+  namespace
   {
-    if (prm.contact.joints.empty() && !settings.interfaces)
-      throw InputError(prm.file + ": strength reduction needs joints (or "
-                                  "reduced cohesive interfaces)");
-    const std::string dir =
-      prm.scene.output_directory + "/" + prm.scene.name + "_srm";
-    StrengthReductionResult result;
-    const auto              trial = [&](const double F) {
+    // One trial: the scene with its strengths divided by F under gravity
+    // alone, failed if a joint slipped more than the limit (or the run
+    // stopped).
+    StrengthReductionTrial
+    run_trial(const Parameters                &prm,
+              const StrengthReductionSettings &settings,
+              const std::string               &dir,
+              const double                     F,
+              std::ostream                    &out)
+    {
       StrengthReductionTrial t;
       t.factor     = F;
       Parameters p = reduced_strength(prm, F, settings.interfaces);
@@ -92,8 +92,51 @@ namespace fdem::study
           << " s: " << (t.failed ? "fails" : "holds")
           << (t.note.empty() ? "" : " (stopped: " + t.note + ")") << "\n"
           << std::flush;
-      result.trials.push_back(t);
-      return t.failed;
+      return t;
+    }
+
+    // strength_reduction.csv of the trials, and the factor of safety.
+    void
+    report(const Parameters                &prm,
+           const StrengthReductionSettings &settings,
+           const std::string               &dir,
+           const StrengthReductionResult   &result,
+           std::ostream                    &out)
+    {
+      std::ofstream csv(dir + "/strength_reduction.csv");
+      csv << "factor,failed,largest_joint_slip_m,note\n";
+      for (const auto &t : result.trials)
+        csv << t.factor << "," << (t.failed ? 1 : 0) << "," << t.slip << ",\""
+            << t.note << "\"\n";
+      if (result.bracketed)
+        out << "strength-reduction: factor of safety " << result.factor
+            << " (between " << result.low << " and " << result.high
+            << "; failure: largest joint slip above " << settings.slip_limit
+            << " m after " << prm.time.end_time << " s under gravity)\n";
+      else
+        out << "strength-reduction: not bracketed: the scene "
+            << (result.factor == settings.low ? "fails at F = " :
+                                                "holds at F = ")
+            << result.factor << "\n";
+      out << "strength-reduction: trials in " << dir
+          << "/strength_reduction.csv\n";
+    }
+  } // namespace
+
+  StrengthReductionResult
+  strength_reduction(const Parameters                &prm,
+                     const StrengthReductionSettings &settings,
+                     std::ostream                    &out)
+  {
+    if (prm.contact.joints.empty() && !settings.interfaces)
+      throw InputError(prm.file + ": strength reduction needs joints (or "
+                                  "reduced cohesive interfaces)");
+    const std::string dir =
+      prm.scene.output_directory + "/" + prm.scene.name + "_srm";
+    StrengthReductionResult result;
+    const auto              trial = [&](const double F) {
+      result.trials.push_back(run_trial(prm, settings, dir, F, out));
+      return result.trials.back().failed;
     };
 
     double lo = settings.low, hi = settings.high;
@@ -118,22 +161,7 @@ namespace fdem::study
         result.factor    = 0.5 * (lo + hi);
       }
 
-    std::ofstream csv(dir + "/strength_reduction.csv");
-    csv << "factor,failed,largest_joint_slip_m,note\n";
-    for (const auto &t : result.trials)
-      csv << t.factor << "," << (t.failed ? 1 : 0) << "," << t.slip << ",\""
-          << t.note << "\"\n";
-    if (result.bracketed)
-      out << "strength-reduction: factor of safety " << result.factor
-          << " (between " << result.low << " and " << result.high
-          << "; failure: largest joint slip above " << settings.slip_limit
-          << " m after " << prm.time.end_time << " s under gravity)\n";
-    else
-      out << "strength-reduction: not bracketed: the scene "
-          << (result.factor == settings.low ? "fails at F = " : "holds at F = ")
-          << result.factor << "\n";
-    out << "strength-reduction: trials in " << dir
-        << "/strength_reduction.csv\n";
+    report(prm, settings, dir, result, out);
     return result;
   }
 } // namespace fdem::study
