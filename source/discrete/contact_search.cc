@@ -2,282 +2,13 @@
 #include <fdem/base/errors.h>
 #include <fdem/base/parallel.h>
 #include <fdem/discrete/contact_search.h>
-#include <fdem/fe/body.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 
 namespace fdem
 {
-  void
-  ContactSearch::set_n_nodes(const unsigned int n)
-  {
-    n_nodes = n;
-    dirty   = true;
-  }
-
-  unsigned int
-  ContactSearch::add_rigid_point(const double x, const double y)
-  {
-    rigid_x.push_back(x);
-    rigid_y.push_back(y);
-    dirty = true;
-    return n_nodes + rigid_x.size() - 1;
-  }
-
-  ContactSearch::Surface
-  ContactSearch::make_surface(const Body &body)
-  {
-    const auto &tria = body.triangulation;
-    Surface     S;
-    S.body                = &body;
-    const unsigned int nc = tria.n_active_cells();
-    const unsigned int nv = tria.n_vertices();
-    S.tri.assign(nc, {{-1, -1}});
-    S.flipped.assign(nc, 0);
-    S.free_faces.assign(nc, 0);
-    S.on_crack.assign(nc, 0);
-    S.vertex_on_surface.assign(nv, 0);
-    S.vertex_cells_start.assign(nv + 1, 0);
-    const auto cell0 = tria.begin_active();
-    S.n_faces        = cell0->n_faces();
-    for (unsigned int f = 0; f < S.n_faces; ++f)
-      for (unsigned int v = 0; v < 2; ++v)
-        S.face_vertex[f][v] =
-          cell0->reference_cell().face_to_cell_vertices(f, v, true);
-    const auto &V = tria.get_vertices();
-    for (const auto &cell : tria.active_cell_iterators())
-      {
-        const unsigned int c = cell->active_cell_index();
-        for (const unsigned int v : cell->vertex_indices())
-          ++S.vertex_cells_start[cell->vertex_index(v) + 1];
-        for (const unsigned int f : cell->face_indices())
-          if (cell->at_boundary(f))
-            {
-              S.free_faces[c] |= 1u << f;
-              for (unsigned int v = 0; v < 2; ++v)
-                S.vertex_on_surface[cell->face(f)->vertex_index(v)] = 1;
-            }
-        // Local vertex triples: the triangle itself, or the two halves of
-        // a quadrilateral (deal.II numbers its vertices lexicographically),
-        // made counter-clockwise.
-        for (unsigned int h = 0; h < (body.simplex ? 1 : 2); ++h)
-          {
-            const auto   lv    = Surface::half(h, body.simplex);
-            const auto   p0    = V[cell->vertex_index(lv[0])];
-            const auto   p1    = V[cell->vertex_index(lv[1])];
-            const auto   p2    = V[cell->vertex_index(lv[2])];
-            const double area2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) -
-                                 (p2[0] - p0[0]) * (p1[1] - p0[1]);
-            if (area2 < 0)
-              S.flipped[c] |= 1u << h;
-          }
-      }
-    for (unsigned int v = 0; v < nv; ++v)
-      S.vertex_cells_start[v + 1] += S.vertex_cells_start[v];
-    S.vertex_cells.resize(S.vertex_cells_start[nv]);
-    std::vector<unsigned int> pos(S.vertex_cells_start.begin(),
-                                  S.vertex_cells_start.end() - 1);
-    for (const auto &cell : tria.active_cell_iterators())
-      for (const unsigned int v : cell->vertex_indices())
-        S.vertex_cells[pos[cell->vertex_index(v)]++] =
-          cell->active_cell_index();
-    return S;
-  }
-
-  int
-  ContactSearch::Surface::face(const unsigned int a, const unsigned int b) const
-  {
-    for (unsigned int f = 0; f < n_faces; ++f)
-      if ((face_vertex[f][0] == a && face_vertex[f][1] == b) ||
-          (face_vertex[f][0] == b && face_vertex[f][1] == a))
-        return f;
-    return -1;
-  }
-
-  std::uint64_t
-  ContactSearch::Surface::group(
-    const unsigned int               c,
-    const std::vector<unsigned int> &cell_group) const
-  {
-    const unsigned int owner = body->index;
-    return on_crack[c] ?
-             cell_group_of(owner, c) :
-             group_of(owner, cell_group.empty() ? 0 : cell_group[c]);
-  }
-
-  ContactSearch::Triangle
-  ContactSearch::make_triangle(const Surface     &S,
-                               const unsigned int c,
-                               const unsigned int h) const
-  {
-    const Body &body  = *S.body;
-    const auto &nodes = body.cell_nodes[c];
-    auto        lv    = Surface::half(h, body.simplex);
-    if (S.flipped[c] & (1u << h))
-      std::swap(lv[1], lv[2]);
-    Triangle t;
-    t.owner = body.index;
-    t.cell  = 2 * c + h;
-    t.group = 0;
-    for (unsigned int e = 0; e < 3; ++e)
-      {
-        t.point[e] = body.first_node + nodes[lv[e]];
-        // Edge (lv[e], lv[e + 1]) is free if it is a free face of the cell
-        // (the diagonal of a quadrilateral is no face).
-        const int f = S.face(lv[e], lv[(e + 1) % 3]);
-        if (f >= 0 && (S.free_faces[c] & (1u << f)))
-          t.free_edges |= (1u << e);
-      }
-    return t;
-  }
-
-  std::vector<ContactSearch::Triangle>
-  ContactSearch::surface_triangles(
-    const Surface                   &S,
-    const std::vector<unsigned int> &cell_group) const
-  {
-    const Body           &body = *S.body;
-    std::vector<Triangle> tris;
-    for (unsigned int c = 0; c < S.tri.size(); ++c)
-      {
-        bool touches = false;
-        for (const unsigned int n : body.cell_nodes[c])
-          touches = touches || S.vertex_on_surface[body.node_vertex[n]];
-        if (!touches)
-          continue;
-        for (unsigned int h = 0; h < (body.simplex ? 1 : 2); ++h)
-          {
-            Triangle t = make_triangle(S, c, h);
-            t.group    = S.group(c, cell_group);
-            tris.push_back(t);
-          }
-      }
-    return tris;
-  }
-
-  void
-  ContactSearch::add_body(const Body                      &body,
-                          const std::vector<unsigned int> &cell_group,
-                          const bool                       fracturable)
-  {
-    Surface    S     = make_surface(body);
-    const auto tris  = surface_triangles(S, cell_group);
-    const int  first = triangles_.size();
-    add_triangles(tris);
-    if (!fracturable)
-      return;
-    for (unsigned int k = 0; k < tris.size(); ++k)
-      S.tri[tris[k].cell / 2][tris[k].cell % 2] = first + k;
-    surfaces.push_back(std::move(S));
-  }
-
-  void
-  ContactSearch::open_faces(
-    const unsigned int                                        owner,
-    const std::vector<std::pair<unsigned int, unsigned int>> &faces,
-    const std::vector<unsigned int>                          &cell_group)
-  {
-    Surface *S = nullptr;
-    for (auto &x : surfaces)
-      if (x.body->index == owner)
-        S = &x;
-    if (!S)
-      throw std::logic_error("ContactSearch::open_faces: body " +
-                             std::to_string(owner) +
-                             " was not added as fracturable");
-    const Body               &body = *S->body;
-    std::vector<unsigned int> touched;
-    for (const auto &[c, f] : faces)
-      {
-        S->free_faces[c] |= 1u << f;
-        S->on_crack[c] = 1;
-        touched.push_back(c);
-        const auto &nodes = body.cell_nodes[c];
-        for (unsigned int v = 0; v < 2; ++v)
-          {
-            const unsigned int x =
-              body.node_vertex[nodes[S->face_vertex[f][v]]];
-            if (S->vertex_on_surface[x])
-              continue;
-            S->vertex_on_surface[x] = 1;
-            touched.insert(touched.end(),
-                           S->vertex_cells.begin() + S->vertex_cells_start[x],
-                           S->vertex_cells.begin() +
-                             S->vertex_cells_start[x + 1]);
-          }
-      }
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    for (const unsigned int c : touched)
-      for (unsigned int h = 0; h < (body.simplex ? 1 : 2); ++h)
-        {
-          const Triangle t = make_triangle(*S, c, h);
-          if (S->tri[c][h] >= 0)
-            triangles_[S->tri[c][h]].free_edges = t.free_edges;
-          else
-            {
-              S->tri[c][h] = triangles_.size();
-              triangles_.push_back(t);
-            }
-        }
-    for (unsigned int c = 0; c < S->tri.size(); ++c)
-      for (const int i : S->tri[c])
-        if (i >= 0)
-          triangles_[i].group = S->group(c, cell_group);
-    dirty = true;
-    ++version_;
-  }
-
-  void
-  ContactSearch::resync_surfaces()
-  {
-    for (auto &S : surfaces)
-      {
-        const Body        &body  = *S.body;
-        const unsigned int owner = body.index;
-        S.tri.assign(S.tri.size(), {{-1, -1}});
-        std::fill(S.free_faces.begin(), S.free_faces.end(), 0);
-        std::fill(S.on_crack.begin(), S.on_crack.end(), 0);
-        std::fill(S.vertex_on_surface.begin(), S.vertex_on_surface.end(), 0);
-        for (unsigned int i = 0; i < triangles_.size(); ++i)
-          {
-            const Triangle &t = triangles_[i];
-            if (t.rigid || t.owner != owner)
-              continue;
-            const unsigned int c = t.cell / 2, h = t.cell % 2;
-            S.tri[c][h]   = i;
-            S.on_crack[c] = t.group == cell_group_of(owner, c);
-            // The triangle's points as local vertices of the cell.
-            const auto  &nodes = body.cell_nodes[c];
-            unsigned int lv[3];
-            for (unsigned int e = 0; e < 3; ++e)
-              lv[e] = std::find(nodes.begin(),
-                                nodes.end(),
-                                t.point[e] - body.first_node) -
-                      nodes.begin();
-            for (unsigned int e = 0; e < 3; ++e)
-              if (t.free_edges & (1u << e))
-                {
-                  const int f = S.face(lv[e], lv[(e + 1) % 3]);
-                  S.free_faces[c] |= 1u << f;
-                  for (const unsigned int v : {lv[e], lv[(e + 1) % 3]})
-                    S.vertex_on_surface[body.node_vertex[nodes[v]]] = 1;
-                }
-          }
-      }
-  }
-
-  void
-  ContactSearch::add_triangles(const std::vector<Triangle> &tris)
-  {
-    triangles_.insert(triangles_.end(), tris.begin(), tris.end());
-    dirty = true;
-    ++version_;
-  }
-
   bool
   ContactSearch::update(const NodalState &s)
   {
@@ -299,6 +30,187 @@ namespace fdem
     return true;
   }
 
+  namespace
+  {
+    // The nodes of the contact triangles, each once, in the order the
+    // triangles first reach them (rigid points excluded).
+    void
+    watched_nodes(const std::vector<ContactSearch::Triangle> &triangles,
+                  const unsigned int                          n_nodes,
+                  std::vector<unsigned int>                  &moving)
+    {
+      std::vector<bool> seen(n_nodes, false);
+      moving.clear();
+      for (const auto &t : triangles)
+        for (const unsigned int p : t.point)
+          if (p < n_nodes && !seen[p])
+            {
+              seen[p] = true;
+              moving.push_back(p);
+            }
+    }
+
+    // The box of each triangle grown by m (xmin, xmax, ymin, ymax per
+    // triangle), and the bounds and the largest side of them all.
+    struct Extent
+    {
+      double xmin, xmax, ymin, ymax, D;
+    };
+
+    Extent
+    grow_boxes(const ContactSearch &search,
+               const NodalState    &s,
+               const double         m,
+               std::vector<double> &box)
+    {
+      const auto &triangles = search.triangles();
+      double      xmin = std::numeric_limits<double>::max(), ymin = xmin;
+      double      xmax = -xmin, ymax = -xmin, D = 0;
+      for (std::size_t i = 0; i < triangles.size(); ++i)
+        {
+          const double big  = std::numeric_limits<double>::max();
+          double       b[4] = {big, -big, big, -big};
+          const auto  &t    = triangles[i];
+          for (const unsigned int p : t.point)
+            {
+              const double x = search.px(s, p), y = search.py(s, p);
+              b[0] = std::min(b[0], x);
+              b[1] = std::max(b[1], x);
+              b[2] = std::min(b[2], y);
+              b[3] = std::max(b[3], y);
+            }
+          b[0] -= m;
+          b[1] += m;
+          b[2] -= m;
+          b[3] += m;
+          std::copy(b, b + 4, box.begin() + 4 * i);
+          D    = std::max({D, b[1] - b[0], b[3] - b[2]});
+          xmin = std::min(xmin, b[0]);
+          xmax = std::max(xmax, b[1]);
+          ymin = std::min(ymin, b[2]);
+          ymax = std::max(ymax, b[3]);
+        }
+      return {xmin, xmax, ymin, ymax, D};
+    }
+
+    // Bins each box by its centre into the nx x ny cells of size h from
+    // (xmin, ymin): a list per cell (head, next); returns the cell of each.
+    std::vector<unsigned int>
+    bin_boxes(const std::vector<double> &box,
+              const double               xmin,
+              const double               ymin,
+              const double               h,
+              const unsigned int         nx,
+              const unsigned int         ny,
+              std::vector<unsigned int> &head,
+              std::vector<unsigned int> &next)
+    {
+      const std::size_t         nt = box.size() / 4;
+      std::vector<unsigned int> cell_of(nt);
+      for (std::size_t i = 0; i < nt; ++i)
+        {
+          const double       cx = 0.5 * (box[4 * i] + box[4 * i + 1]);
+          const double       cy = 0.5 * (box[4 * i + 2] + box[4 * i + 3]);
+          const unsigned int ix =
+            std::min(nx - 1, static_cast<unsigned int>((cx - xmin) / h));
+          const unsigned int iy =
+            std::min(ny - 1, static_cast<unsigned int>((cy - ymin) / h));
+          cell_of[i]       = iy * nx + ix;
+          next[i]          = head[cell_of[i]];
+          head[cell_of[i]] = i;
+        }
+      return cell_of;
+    }
+
+    // The grid indices of the search are casts of coordinates: a position
+    // that is not finite, or a scene spread over more than 2^31 cells of
+    // the largest box, would be undefined behaviour there. The driver's
+    // per-step guard stops a NaN or Inf before it gets here; this is the
+    // last line.
+    void
+    check_extent(const double xmin,
+                 const double xmax,
+                 const double ymin,
+                 const double ymax,
+                 const double D)
+    {
+      if (!std::isfinite(xmin + xmax + ymin + ymax + D) ||
+          !(D > 0 && (xmax - xmin) <= 1e9 * D && (ymax - ymin) <= 1e9 * D))
+        throw RunError("contact search: the surface triangles span (" +
+                       std::to_string(xmin) + ", " + std::to_string(ymin) +
+                       ") to (" + std::to_string(xmax) + ", " +
+                       std::to_string(ymax) +
+                       ") m, which is not finite or more than 1e9 times the "
+                       "largest triangle: a position is NaN or Inf, or a "
+                       "body has flown off");
+    }
+
+    // Grows the cell size h (from the largest box) while the grid over a
+    // width x height region would have many more cells than the nt
+    // triangles (which keeps the cost linear in nt).
+    void
+    grid_size(const double      width,
+              const double      height,
+              const std::size_t nt,
+              double           &h,
+              unsigned int     &nx,
+              unsigned int     &ny)
+    {
+      for (;;)
+        {
+          nx = static_cast<unsigned int>(width / h) + 1;
+          ny = static_cast<unsigned int>(height / h) + 1;
+          if (double(nx) * ny <= 4. * nt + 64)
+            break;
+          h *= 1.5;
+        }
+    }
+
+    // The pairs of the chunks' lists ordered by first triangle (a
+    // counting sort); returns where the pairs of each first triangle
+    // start.
+    std::vector<unsigned int>
+    sort_by_first(
+      const std::vector<std::vector<std::pair<unsigned int, unsigned int>>>
+                                                         &found,
+      const std::size_t                                   nt,
+      std::vector<std::pair<unsigned int, unsigned int>> &candidates)
+    {
+      std::vector<unsigned int> start(nt + 1, 0);
+      for (const auto &list : found)
+        for (const auto &p : list)
+          ++start[p.first + 1];
+      for (std::size_t i = 0; i < nt; ++i)
+        start[i + 1] += start[i];
+      candidates.resize(start[nt]);
+      std::vector<unsigned int> pos(start.begin(), start.end() - 1);
+      for (const auto &list : found)
+        for (const auto &p : list)
+          candidates[pos[p.first]++] = p;
+      return start;
+    }
+    // Within the run of each first triangle, the pairs by the group of the
+    // second triangle, then by its index (on the threads).
+    void
+    sort_runs_by_group(
+      const std::vector<ContactSearch::Triangle>         &triangles,
+      const std::vector<unsigned int>                    &start,
+      std::vector<std::pair<unsigned int, unsigned int>> &candidates)
+    {
+      const std::size_t nt = start.size() - 1;
+      parallel::for_range(nt, [&](const std::size_t i0, const std::size_t i1) {
+        for (std::size_t i = i0; i < i1; ++i)
+          std::sort(candidates.begin() + start[i],
+                    candidates.begin() + start[i + 1],
+                    [&triangles](const auto &a, const auto &b) {
+                      const std::uint64_t ga = triangles[a.second].group;
+                      const std::uint64_t gb = triangles[b.second].group;
+                      return ga < gb || (ga == gb && a.second < b.second);
+                    });
+      });
+    }
+  } // namespace
+
   void
   ContactSearch::rebuild(const NodalState &s)
   {
@@ -308,19 +220,9 @@ namespace fdem
     candidates_.clear();
 
     // Nodes whose motion is watched.
-    {
-      std::vector<bool> seen(n_nodes, false);
-      moving.clear();
-      for (const auto &t : triangles_)
-        for (const unsigned int p : t.point)
-          if (p < n_nodes && !seen[p])
-            {
-              seen[p] = true;
-              moving.push_back(p);
-            }
-      x_built.resize(moving.size());
-      y_built.resize(moving.size());
-    }
+    watched_nodes(triangles_, n_nodes, moving);
+    x_built.resize(moving.size());
+    y_built.resize(moving.size());
     for (std::size_t k = 0; k < moving.size(); ++k)
       {
         x_built[k] = s.x[moving[k]];
@@ -332,74 +234,20 @@ namespace fdem
     // Boxes grown by half the buffer.
     const double m = 0.5 * buffer;
     box.resize(4 * nt);
-    double xmin = std::numeric_limits<double>::max(), ymin = xmin;
-    double xmax = -xmin, ymax = -xmin, D = 0;
-    for (std::size_t i = 0; i < nt; ++i)
-      {
-        const double big  = std::numeric_limits<double>::max();
-        double       b[4] = {big, -big, big, -big};
-        const auto  &t    = triangles_[i];
-        for (const unsigned int p : t.point)
-          {
-            const double x = px(s, p), y = py(s, p);
-            b[0] = std::min(b[0], x);
-            b[1] = std::max(b[1], x);
-            b[2] = std::min(b[2], y);
-            b[3] = std::max(b[3], y);
-          }
-        b[0] -= m;
-        b[1] += m;
-        b[2] -= m;
-        b[3] += m;
-        std::copy(b, b + 4, box.begin() + 4 * i);
-        D    = std::max({D, b[1] - b[0], b[3] - b[2]});
-        xmin = std::min(xmin, b[0]);
-        xmax = std::max(xmax, b[1]);
-        ymin = std::min(ymin, b[2]);
-        ymax = std::max(ymax, b[3]);
-      }
-    // The grid indices below are casts of coordinates: a position that is
-    // not finite, or a scene spread over more than 2^31 cells of the
-    // largest box, would be undefined behaviour there. The driver's
-    // per-step guard stops a NaN or Inf before it gets here; this is the
-    // last line.
-    if (!std::isfinite(xmin + xmax + ymin + ymax + D) ||
-        !(D > 0 && (xmax - xmin) <= 1e9 * D && (ymax - ymin) <= 1e9 * D))
-      throw RunError("contact search: the surface triangles span (" +
-                     std::to_string(xmin) + ", " + std::to_string(ymin) +
-                     ") to (" + std::to_string(xmax) + ", " +
-                     std::to_string(ymax) +
-                     ") m, which is not finite or more than 1e9 times the "
-                     "largest triangle: a position is NaN or Inf, or a body "
-                     "has flown off");
+    const Extent e    = grow_boxes(*this, s, m, box);
+    const double xmin = e.xmin, xmax = e.xmax, ymin = e.ymin, ymax = e.ymax,
+                 D = e.D;
+    check_extent(xmin, xmax, ymin, ymax, D);
     // Cell size: the largest box, grown if the grid would have many more
     // cells than triangles (which keeps the cost linear in nt).
     double       h  = D;
     unsigned int nx = 1, ny = 1;
-    for (;;)
-      {
-        nx = static_cast<unsigned int>((xmax - xmin) / h) + 1;
-        ny = static_cast<unsigned int>((ymax - ymin) / h) + 1;
-        if (double(nx) * ny <= 4. * nt + 64)
-          break;
-        h *= 1.5;
-      }
+    grid_size(xmax - xmin, ymax - ymin, nt, h, nx, ny);
     const unsigned int none = std::numeric_limits<unsigned int>::max();
     head.assign(std::size_t(nx) * ny, none);
     next.assign(nt, none);
-    std::vector<unsigned int> cell_of(nt);
-    for (std::size_t i = 0; i < nt; ++i)
-      {
-        const double       cx = 0.5 * (box[4 * i] + box[4 * i + 1]);
-        const double       cy = 0.5 * (box[4 * i + 2] + box[4 * i + 3]);
-        const unsigned int ix =
-          std::min(nx - 1, static_cast<unsigned int>((cx - xmin) / h));
-        const unsigned int iy =
-          std::min(ny - 1, static_cast<unsigned int>((cy - ymin) / h));
-        cell_of[i]       = iy * nx + ix;
-        next[i]          = head[cell_of[i]];
-        head[cell_of[i]] = i;
-      }
+    const std::vector<unsigned int> cell_of =
+      bin_boxes(box, xmin, ymin, h, nx, ny, head, next);
     // Centres of two overlapping boxes are less than h apart in x and in
     // y, so the partner is in one of the 3 x 3 cells around. Each chunk of
     // first triangles lists its pairs (on the threads); the order of the
@@ -441,29 +289,9 @@ namespace fdem
     });
     // Order by first triangle (counting sort), then by the group of the
     // second within the short run of each first triangle.
-    std::vector<unsigned int> start(nt + 1, 0);
-    for (const auto &list : found)
-      for (const auto &p : list)
-        ++start[p.first + 1];
-    for (std::size_t i = 0; i < nt; ++i)
-      start[i + 1] += start[i];
-    candidates_.resize(start[nt]);
-    {
-      std::vector<unsigned int> pos(start.begin(), start.end() - 1);
-      for (const auto &list : found)
-        for (const auto &p : list)
-          candidates_[pos[p.first]++] = p;
-    }
-    parallel::for_range(nt, [&](const std::size_t i0, const std::size_t i1) {
-      for (std::size_t i = i0; i < i1; ++i)
-        std::sort(candidates_.begin() + start[i],
-                  candidates_.begin() + start[i + 1],
-                  [this](const auto &a, const auto &b) {
-                    const std::uint64_t ga = triangles_[a.second].group;
-                    const std::uint64_t gb = triangles_[b.second].group;
-                    return ga < gb || (ga == gb && a.second < b.second);
-                  });
-    });
+    const std::vector<unsigned int> start =
+      sort_by_first(found, nt, candidates_);
+    sort_runs_by_group(triangles_, start, candidates_);
   }
 
   void
