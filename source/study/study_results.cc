@@ -4,6 +4,7 @@
 #include <fdem/analysis/fragility.h>
 #include <fdem/analysis/newmark.h>
 #include <fdem/base/checkpoint.h>
+#include <fdem/base/errors.h>
 #include <fdem/discrete/fragments.h>
 #include <fdem/driver/simulation.h>
 #include <fdem/study/study.h>
@@ -234,6 +235,16 @@ namespace fdem::study
           {
             r.message = std::string("newmark: ") + e.what();
           }
+      }
+    catch (const Interrupted &)
+      {
+        // A signal during the member's set-up (its relaxation): the study
+        // stops here, and the member has no result, so that a rerun runs
+        // it again. (Booked as an error it counted as finished, and every
+        // member after it, started with the signal still pending, stopped
+        // at once as an error too.)
+        stopped = true;
+        return r;
       }
     catch (const RunError &e)
       {

@@ -178,8 +178,8 @@ namespace fdem::study
           if (stop)
             {
               out << who << "member " << m.name
-                  << " stopped by a signal; its checkpoint is kept and the "
-                     "study resumes it when rerun\n"
+                  << " stopped by a signal; the study resumes it when "
+                     "rerun (from its checkpoint if it had reached its run)\n"
                   << std::flush;
               return 1;
             }

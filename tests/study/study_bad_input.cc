@@ -3,11 +3,14 @@
 // that names them; a member that blows up (a base velocity that divides by
 // zero after 0.05 s, which inverts an element) is reported in its row while the
 // other member runs to the end; a second run of the study skips both finished
-// members.
+// members; a signal during a member's relaxation stops the study with exit
+// code 4 and leaves the members without a result, so that a rerun runs them.
 
+#include <fdem/base/checkpoint.h>
 #include <fdem/driver/simulation.h>
 #include <fdem/study/study.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -114,5 +117,31 @@ main(int argc, char **argv)
                    !contains(second.str(), "started"));
   log.check_true("and gives the same table",
                  contents("results/blow/study.csv") == table);
+
+  // A signal while a member relaxes its initial state stops the study:
+  // exit code 4, that member and the ones after it without a result (a
+  // rerun runs them), none booked as an error.
+  fdem_test::write_text(
+    "signal.prm",
+    study("signal",
+          "  set Sweeps = Joint joint/Peak friction angle = 25, 26\n"
+          "  set Overrides = Initial state/Dynamic relaxation = true\n"));
+  fdem::request_stop(SIGTERM);
+  std::ostringstream interrupted;
+  const int code_signal = fdem::study::run_study("signal.prm", interrupted);
+  fdem::request_stop(0);
+  std::cout << "signal during a member's relaxation:\n" << interrupted.str();
+  log.check_true("the study stops with exit code 4", code_signal == 4);
+  log.check_true(
+    "no member has a result",
+    !std::filesystem::exists("results/signal/members/m000/result.csv") &&
+      !std::filesystem::exists("results/signal/members/m001/result.csv"));
+  std::ostringstream resumed;
+  const int code_resumed = fdem::study::run_study("signal.prm", resumed);
+  log.check_true("a rerun runs both members to the end",
+                 code_resumed == 0 &&
+                   contains(resumed.str(), "0 finished before") &&
+                   contains(contents("results/signal/study.csv"), "m001,") &&
+                   !contains(contents("results/signal/study.csv"), ",error,"));
   return 0;
 }
