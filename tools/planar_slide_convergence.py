@@ -99,6 +99,33 @@ def measure(fdem, case, h, near, far, safety, threads):
     return row
 
 
+def upgrade_table(path):
+    """The (case, h_block, h_near, h_far, safety) of the runs in the table
+    at PATH, which is created if missing. A table of an earlier version of
+    this script is rewritten with the current columns, the block's
+    displacement read again from the runs' output where it is missing."""
+    if not os.path.exists(path):
+        with open(path, "w", newline="") as f:
+            csv.writer(f).writerow(COLUMNS)
+        return set()
+    old = variant.read_csv(path)
+    if old and list(old[0].keys()) != COLUMNS:
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, COLUMNS, restval="")
+            w.writeheader()
+            for r in old:
+                r = {k: r.get(k, "") for k in COLUMNS}
+                out = os.path.join(
+                    os.path.abspath("output/variants"),
+                    run_name(r["case"], r["h_block"], r["h_near"],
+                             r["h_far"], r["safety"]))
+                if not r["block_10"] and os.path.isdir(out):
+                    block_columns(r, out)
+                w.writerow(r)
+    return {(r["case"], r["h_block"], r["h_near"], r["h_far"], r["safety"])
+            for r in old}
+
+
 def run_study(args):
     fdem, path = args[0], args[1]
     opts = dict(cases="degrading,constant", h="3,2.12,1.5,1.06,0.75",
@@ -107,35 +134,11 @@ def run_study(args):
     while i < len(args):
         opts[args[i].lstrip("-")] = args[i + 1]
         i += 2
-    done = set()
-    if os.path.exists(path):
-        old = variant.read_csv(path)
-        for r in old:
-            done.add((r["case"], r["h_block"], r["h_near"], r["h_far"],
-                      r["safety"]))
-        if old and list(old[0].keys()) != COLUMNS:
-            # A table of an earlier version of this script: rewritten with
-            # the current columns (the new ones empty).
-            # The block's displacement is read again from the runs' output.
-            with open(path, "w", newline="") as f:
-                w = csv.DictWriter(f, COLUMNS, restval="")
-                w.writeheader()
-                for r in old:
-                    r = {k: r.get(k, "") for k in COLUMNS}
-                    out = os.path.join(
-                        os.path.abspath("output/variants"),
-                        run_name(r["case"], r["h_block"], r["h_near"],
-                                 r["h_far"], r["safety"]))
-                    if not r["block_10"] and os.path.isdir(out):
-                        block_columns(r, out)
-                    w.writerow(r)
-    else:
-        with open(path, "w", newline="") as f:
-            csv.writer(f).writerow(COLUMNS)
+    done = upgrade_table(path)
     # Cheapest first: coarse meshes and large steps.
     plan = [(c, h, s) for h in opts["h"].split(",")
             for s in opts["safety"].split(",")
-            for c in opts["cases"].split(",") if c != "none"]
+            for c in opts["cases"].split(",")]
     for case, h, s in plan:
         key = (case, h, opts["near"], opts["far"], s)
         if key in done:
@@ -192,7 +195,7 @@ def report(path):
 if __name__ == "__main__":
     if len(sys.argv) >= 3 and sys.argv[1] == "--refill":
         # Rewrites the table with the current columns (nothing is run).
-        run_study([None, sys.argv[2], "--cases", "none"])
+        upgrade_table(sys.argv[2])
     elif len(sys.argv) >= 3 and sys.argv[1] == "--report":
         report(sys.argv[2])
     elif len(sys.argv) >= 3:

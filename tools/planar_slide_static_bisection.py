@@ -25,10 +25,12 @@ wall seconds)."""
 import csv
 import math
 import os
-import resource
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import planar_slide_variant as variant  # noqa: E402
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WINDOW = (0.2, 0.7)
@@ -95,14 +97,10 @@ subsection Output
   set Progress = false
 end
 """)
-    def cpu():
-        r = resource.getrusage(resource.RUSAGE_CHILDREN)
-        return r.ru_utime + r.ru_stime
-
-    c0, t0 = cpu(), time.time()
+    c0, t0 = variant.children_cpu(), time.time()
     subprocess.run([fdem, "--threads", "1", "--overwrite", prm], check=True,
                    stdout=subprocess.DEVNULL)
-    cost = (cpu() - c0, time.time() - t0)
+    cost = (variant.children_cpu() - c0, time.time() - t0)
     with open(os.path.join(work, name, "joints.csv")) as f:
         rows = list(csv.DictReader(f))
     slip = float(rows[-1]["joint mean slip"]) - float(rows[0]["joint mean slip"])

@@ -12,6 +12,7 @@ The variant's scene includes prm/planar_slide.prm and overrides only what
 it says; its output goes to output/variants/NAME/. The functions are used
 by tools/planar_slide_convergence.py as well."""
 import csv
+import math
 import os
 import resource
 import subprocess
@@ -88,29 +89,32 @@ def value_at(rows, column, t):
     return float(best[column])
 
 
-def block_displacement(out, t, dip=25.0):
-    """Displacement [m] of the block down the joint (dip deg) at time t: of
-    the centroid of the largest fragment of the block (parent 0) in
+def block_history(out, dip=25.0):
+    """Times and displacements [m] of the block down the joint (dip deg):
+    of the centroid of the largest fragment of the block (parent 0) in
     OUT/trajectories.csv. The joint's 'mean slip' is the slip accumulated
     at the joint points (a point that slips back and forth counts both
     ways), so the block's own displacement is what compares with a rigid
     block (Newmark) and with the paper."""
-    import math
-    rows = read_csv(os.path.join(out, "trajectories.csv"))
     by = {}
-    for r in rows:
+    for r in read_csv(os.path.join(out, "trajectories.csv")):
         if int(float(r["parent"])) != 0:
             continue
-        tt = float(r["time"])
-        if tt not in by or float(r["mass"]) > float(by[tt]["mass"]):
-            by[tt] = r
+        t = float(r["time"])
+        if t not in by or float(r["mass"]) > float(by[t]["mass"]):
+            by[t] = r
     times = sorted(by)
-    first = by[times[0]]
-    at = by[min(times, key=lambda q: abs(q - t))]
-    dx = float(at["cx"]) - float(first["cx"])
-    dy = float(at["cy"]) - float(first["cy"])
+    x0, y0 = float(by[times[0]]["cx"]), float(by[times[0]]["cy"])
     c, s = math.cos(math.radians(dip)), math.sin(math.radians(dip))
-    return -(dx * c + dy * s)
+    return times, [-((float(by[t]["cx"]) - x0) * c +
+                     (float(by[t]["cy"]) - y0) * s) for t in times]
+
+
+def block_displacement(out, t, dip=25.0):
+    """The block's displacement down the joint at the output time nearest
+    to t (block_history)."""
+    times, d = block_history(out, dip)
+    return d[min(range(len(times)), key=lambda i: abs(times[i] - t))]
 
 
 def main():

@@ -12,8 +12,6 @@ and the rigid Newmark block on the glued scene's block-base motion if
 output/variants/glued/newmark_block_base.csv is there (a horizontal line:
 it has no mesh; the file of the last Newmark run on the glued scene,
 which for this chart must be the 40 deg joint's)."""
-import csv
-import math
 import os
 import sys
 
@@ -25,22 +23,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import planar_slide_convergence as conv  # noqa: E402
 import planar_slide_variant as variant  # noqa: E402
-
-
-def history(out, dip=25.0):
-    rows = variant.read_csv(os.path.join(out, "trajectories.csv"))
-    by = {}
-    for r in rows:
-        if int(float(r["parent"])) != 0:
-            continue
-        t = float(r["time"])
-        if t not in by or float(r["mass"]) > float(by[t]["mass"]):
-            by[t] = r
-    ts = sorted(by)
-    x0, y0 = float(by[ts[0]]["cx"]), float(by[ts[0]]["cy"])
-    c, s = math.cos(math.radians(dip)), math.sin(math.radians(dip))
-    return ts, [-((float(by[t]["cx"]) - x0) * c + (float(by[t]["cy"]) - y0)
-                  * s) for t in ts]
 
 
 def main():
@@ -60,7 +42,7 @@ def main():
             r = sel[0]
             out = os.path.join(work, conv.run_name(case, h, r["h_near"],
                                                    r["h_far"], safety))
-            t, d = history(out)
+            t, d = variant.block_history(out)
             ax.plot(t, d, style, color=col,
                     label=f"h {h} m, {'40' if case == 'constant' else '40->20'}"
                           " deg")
