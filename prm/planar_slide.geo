@@ -10,6 +10,10 @@
 If (!Exists(h_block)) h_block = 1.5; EndIf
 If (!Exists(h_near))  h_near  = 2.5; EndIf
 If (!Exists(h_far))   h_far   = 6.0; EndIf
+// The toe's tip, a 20 deg wedge that the floor bends up as the block
+// slides: the block's displacement depends on how finely it is meshed
+// (doc/validation.md 0.1: 0.64 m at 1.5 m, 1.12 m at 0.5 m, 1.03 m at 0.25 m).
+If (!Exists(h_toe))   h_toe   = Min(h_block, 0.5); EndIf
 
 H    = 30;                  // height of the cut [m]
 face = 45 * Pi / 180;       // face angle
@@ -22,7 +26,7 @@ yb   = -20;                 // top of the base region
 yd   = -50;                 // bottom of the model
 ys   = -35;                 // the source line
 
-Point(1)  = {0, 0, 0, h_block};     // toe
+Point(1)  = {0, 0, 0, h_toe};       // toe
 Point(2)  = {xc, H, 0, h_block};    // crest edge
 Point(3)  = {xj, H, 0, h_block};    // joint daylight at the crest
 Point(4)  = {xr, H, 0, h_far};

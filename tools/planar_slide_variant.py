@@ -25,7 +25,8 @@ SCENE_MESH = ["1.5", "2.5", "6.0"]  # prm/planar_slide.geo's own sizes
 
 def write_scene(name, case, mesh=None, safety=None, end_time=None,
                 work="output/variants", extra=""):
-    """Writes output/variants/NAME.prm (and its .geo); returns the .prm."""
+    """Writes output/variants/NAME.prm (and its .geo); returns the .prm.
+    MESH: h_block, h_near, h_far [, h_toe] (prm/planar_slide.geo)."""
     mesh = mesh or SCENE_MESH
     work = os.path.abspath(work)
     os.makedirs(work, exist_ok=True)
@@ -34,8 +35,10 @@ def write_scene(name, case, mesh=None, safety=None, end_time=None,
     text += f"  set Output directory = {work}\n"
     geo = os.path.join(work, f"{name}.geo")
     with open(geo, "w") as f:
+        # A fourth size, if given, is the size at the toe's tip (h_toe).
+        toe = f" h_toe = {mesh[3]};" if len(mesh) > 3 else ""
         f.write(f"h_block = {mesh[0]}; h_near = {mesh[1]}; "
-                f"h_far = {mesh[2]};\n"
+                f"h_far = {mesh[2]};{toe}\n"
                 f'Include "{root}/prm/planar_slide.geo";\n')
     text += f"  set Mesh file = {geo}\n"
     text += "end\n"

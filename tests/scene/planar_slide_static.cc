@@ -52,8 +52,14 @@ main(int argc, char **argv)
 {
   fdem::Session  session(argc, argv);
   fdem_test::Log log;
+  // The toe's tip at the block's size. The scene meshes it at 0.5 m for
+  // the seismic slide, whose displacement depends on how the tip bends
+  // over the floor. The static critical angle was measured with the tip at
+  // h (24.96-24.99 deg from h 3 to 1.06 m, doc/validation.md 0.2); this
+  // check keeps that mesh, and with it its step and relaxation.
   fdem_test::write_text("coarse.geo",
-                        "h_block = 3; h_near = 5; h_far = 12;\nInclude \"" +
+                        "h_block = 3; h_near = 5; h_far = 12; h_toe = 3;"
+                        "\nInclude \"" +
                           std::string(FDEM_SOURCE_DIR) +
                           "/prm/planar_slide.geo\";\n");
 
