@@ -12,7 +12,8 @@ If (!Exists(h_near))  h_near  = 2.5; EndIf
 If (!Exists(h_far))   h_far   = 6.0; EndIf
 // The toe's tip, a 20 deg wedge that the floor bends up as the block
 // slides: the block's displacement depends on how finely it is meshed
-// (doc/validation.md 0.1: 0.64 m at 1.5 m, 1.12 m at 0.5 m, 1.03 m at 0.25 m).
+// (doc/validation.md 0.1, h_block 1.5 m, at 10 s: 0.64 m with the tip at
+// 1.5 m, 1.10 m at 0.5 m, 1.03 m at 0.25 m).
 If (!Exists(h_toe))   h_toe   = Min(h_block, 0.5); EndIf
 
 H    = 30;                  // height of the cut [m]

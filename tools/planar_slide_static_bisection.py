@@ -70,6 +70,13 @@ def fitted_acceleration(rows):
     return 2 * c[2]
 
 
+def interpolated_angle(lo, a_lo, hi, a_hi):
+    """The angle where the acceleration, linear in tan phi, vanishes
+    between a sliding run (lo, a_lo > 0) and a holding one (hi, a_hi)."""
+    tl, th = math.tan(math.radians(lo)), math.tan(math.radians(hi))
+    return math.degrees(math.atan(tl + (th - tl) * a_lo / (a_lo - a_hi)))
+
+
 def trial(fdem, phi, work):
     name = f"static_{phi:.4f}"
     prm = os.path.join(work, f"{name}.prm")
@@ -142,8 +149,7 @@ def main():
             hi, a_hi = mid, a
     crit = 0.5 * (lo + hi)
     if a_lo is not None and a_hi is not None:
-        tl, th = math.tan(math.radians(lo)), math.tan(math.radians(hi))
-        crit = math.degrees(math.atan(tl + (th - tl) * a_lo / (a_lo - a_hi)))
+        crit = interpolated_angle(lo, a_lo, hi, a_hi)
     print(f"critical angle in [{lo:.4f}, {hi:.4f}] deg, interpolated "
           f"{crit:.4f}; wall {time.time() - t0:.0f} s")
 

@@ -26,9 +26,7 @@ the initial relaxation stopped at its step limit).
 
 OUT.csv gets every point drawn (panel, label, cost_s, value, error)."""
 import csv
-import math
 import os
-import resource
 import subprocess
 import sys
 import tempfile
@@ -37,6 +35,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import planar_slide_static_bisection as bisection  # noqa: E402
+import planar_slide_variant as variant  # noqa: E402
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LEM_ANGLE = 25.0
@@ -56,12 +58,11 @@ def lem_cost(fdem):
             with open(os.path.join(root, "prm", f)) as src, \
                     open(os.path.join(d, f), "w") as dst:
                 dst.write(src.read())
-        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        c0 = variant.children_cpu()
         subprocess.run([fdem, "--overwrite", "--method", "lem",
                         os.path.join(d, "planar_slide.prm")], check=True,
                        cwd=d, stdout=subprocess.DEVNULL)
-        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+        return variant.children_cpu() - c0
 
 
 def bisection_points(rows):
@@ -86,10 +87,7 @@ def bisection_points(rows):
             # No estimate before the angle is bracketed (the first run sits
             # at the middle of the search interval, which says nothing).
             if lo and hi:
-                tl, th = (math.tan(math.radians(p)) for p in (lo[0], hi[0]))
-                est = math.degrees(math.atan(tl + (th - tl) * lo[1] /
-                                             (lo[1] - hi[1])))
-                pts.append((cost, est, n))
+                pts.append((cost, bisection.interpolated_angle(*lo, *hi), n))
         out[h] = pts
     return out
 
