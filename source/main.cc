@@ -19,8 +19,10 @@
 //                               pseudo-static, newmark; or
 //                               strength-reduction (factor of safety by
 //                               bisection on the joints' strength;
-//                               --srm low,high[,tolerance[,slip]] sets
-//                               the bracket and the failure slip)
+//                               --srm low,high[,tolerance[,slip[,disp]]]
+//                               sets the bracket and the failure slip
+//                               and displacement; --srm-reduce
+//                               joints,contact,interfaces what is reduced)
 //   fdem --study study.prm      run a seismic design study (records x
 //                               levels x sweeps x realizations), on the
 //                               ranks of mpirun if started by it
@@ -158,12 +160,30 @@ main(int argc, char **argv)
       else if (a == "--srm" && i + 1 < argc)
         {
           // low,high[,tolerance[,slip limit]] of the strength reduction.
-          double v[4] = {srm.low, srm.high, srm.tolerance, srm.slip_limit};
-          std::sscanf(argv[++i], "%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3]);
-          srm.low        = v[0];
-          srm.high       = v[1];
-          srm.tolerance  = v[2];
-          srm.slip_limit = v[3];
+          double v[5] = {srm.low,
+                         srm.high,
+                         srm.tolerance,
+                         srm.slip_limit,
+                         srm.displacement_limit};
+          std::sscanf(argv[++i],
+                      "%lf,%lf,%lf,%lf,%lf",
+                      &v[0],
+                      &v[1],
+                      &v[2],
+                      &v[3],
+                      &v[4]);
+          srm.low                = v[0];
+          srm.high               = v[1];
+          srm.tolerance          = v[2];
+          srm.slip_limit         = v[3];
+          srm.displacement_limit = v[4];
+        }
+      else if (a == "--srm-reduce" && i + 1 < argc)
+        {
+          // The joints are always reduced; contact and interfaces on demand.
+          const std::string what = argv[++i];
+          srm.contact            = what.find("contact") != std::string::npos;
+          srm.interfaces = what.find("interfaces") != std::string::npos;
         }
       else if (a == "--help" || a == "-h")
         {

@@ -19,9 +19,9 @@ namespace fdem::study
   } // namespace
 
   Parameters
-  reduced_strength(const Parameters &prm,
-                   const double      factor,
-                   const bool        interfaces)
+  reduced_strength(const Parameters                &prm,
+                   const double                     factor,
+                   const StrengthReductionSettings &what)
   {
     Parameters p = prm;
     for (auto &j : p.contact.joints)
@@ -32,7 +32,15 @@ namespace fdem::study
         j.cohesion /= factor;
         j.tensile_strength /= factor;
       }
-    if (interfaces)
+    if (what.contact)
+      {
+        p.contact.defaults.friction_angle =
+          reduced_angle(p.contact.defaults.friction_angle, factor);
+        for (auto &pair : p.contact.pairs)
+          pair.law.friction_angle =
+            reduced_angle(pair.law.friction_angle, factor);
+      }
+    if (what.interfaces)
       for (auto &b : p.bodies)
         {
           b.fracture.cohesion /= factor;
@@ -63,7 +71,7 @@ namespace fdem::study
     {
       StrengthReductionTrial t;
       t.factor     = F;
-      Parameters p = reduced_strength(prm, F, settings.interfaces);
+      Parameters p = reduced_strength(prm, F, settings);
       char       name[32];
       std::snprintf(name, sizeof(name), "F%.6f", F);
       p.scene.output_directory = dir;
@@ -80,7 +88,14 @@ namespace fdem::study
             if (what.size() > 9 &&
                 what.compare(what.size() - 9, 9, " max slip") == 0)
               t.slip = std::max(t.slip, value);
-          t.failed = t.slip > settings.slip_limit;
+          const NodalState &s = sim.state();
+          for (std::size_t i = 0; i < s.n_nodes(); ++i)
+            t.displacement =
+              std::max(t.displacement,
+                       std::hypot(s.x[i] - s.X[i], s.y[i] - s.Y[i]));
+          t.failed = t.slip > settings.slip_limit ||
+                     (settings.displacement_limit > 0 &&
+                      t.displacement > settings.displacement_limit);
         }
       catch (const RunError &e)
         {
@@ -88,7 +103,8 @@ namespace fdem::study
           t.note   = e.what();
         }
       out << "strength-reduction: F = " << F << ": largest joint slip "
-          << t.slip << " m at t = " << p.time.end_time
+          << t.slip << " m, largest displacement " << t.displacement
+          << " m at t = " << p.time.end_time
           << " s: " << (t.failed ? "fails" : "holds")
           << (t.note.empty() ? "" : " (stopped: " + t.note + ")") << "\n"
           << std::flush;
@@ -104,15 +120,21 @@ namespace fdem::study
            std::ostream                    &out)
     {
       std::ofstream csv(dir + "/strength_reduction.csv");
-      csv << "factor,failed,largest_joint_slip_m,note\n";
+      csv << "factor,failed,largest_joint_slip_m,largest_displacement_m,"
+             "note\n";
       for (const auto &t : result.trials)
-        csv << t.factor << "," << (t.failed ? 1 : 0) << "," << t.slip << ",\""
-            << t.note << "\"\n";
+        csv << t.factor << "," << (t.failed ? 1 : 0) << "," << t.slip << ","
+            << t.displacement << ",\"" << t.note << "\"\n";
       if (result.bracketed)
         out << "strength-reduction: factor of safety " << result.factor
             << " (between " << result.low << " and " << result.high
             << "; failure: largest joint slip above " << settings.slip_limit
-            << " m after " << prm.time.end_time << " s under gravity)\n";
+            << " m"
+            << (settings.displacement_limit > 0 ?
+                  " or largest displacement above " +
+                    std::to_string(settings.displacement_limit) + " m" :
+                  std::string())
+            << " after " << prm.time.end_time << " s under gravity)\n";
       else
         out << "strength-reduction: not bracketed: the scene "
             << (result.factor == settings.low ? "fails at F = " :

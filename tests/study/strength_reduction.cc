@@ -37,7 +37,8 @@ main(int argc, char **argv)
   const auto prm = fdem::Parameters::from_file("small.prm");
 
   // The reduced scene: tan(phi) / F for both angles, no seismic input.
-  const auto reduced = fdem::study::reduced_strength(prm, 2, false);
+  fdem::study::StrengthReductionSettings joints_only;
+  const auto reduced = fdem::study::reduced_strength(prm, 2, joints_only);
   log.check_relative("tan(phi_p) divided by F = 2",
                      std::tan(reduced.contact.joints[0].peak_friction_angle *
                               M_PI / 180),

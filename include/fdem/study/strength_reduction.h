@@ -30,9 +30,19 @@ namespace fdem::study
     // reference state) exceeds this [m]. A trial stopped by a blow-up
     // check counts as failed.
     double slip_limit = 0.05;
+    // Failure also when the largest displacement of any node from the
+    // reference state exceeds this [m] at the end time (0: off). Catches
+    // bodies that slide or roll on Coulomb contacts rather than on a joint
+    // (the rock fall's boulders).
+    double displacement_limit = 0.;
     // Also reduce the cohesion, friction angle and tensile strength of the
     // cohesive interfaces of fracturable bodies.
     bool interfaces = false;
+    // Also reduce the Coulomb friction of the contacts (the default law and
+    // every pair's): tan phi / F. Discontinuities carried by contact rather
+    // than by a joint line (loose blocks on a slope) then lose strength as
+    // the joints do.
+    bool contact = false;
   };
 
   struct StrengthReductionTrial
@@ -40,6 +50,7 @@ namespace fdem::study
     double      factor = 0.;
     bool        failed = false;
     double      slip   = 0.; // largest joint slip at the end [m]
+    double      displacement = 0.; // largest nodal displacement at the end [m]
     std::string note;        // the blow-up message, if any
   };
 
@@ -58,9 +69,9 @@ namespace fdem::study
   // The scene with its joints' (and optionally interfaces') strength
   // divided by F and its seismic inputs switched off.
   Parameters
-  reduced_strength(const Parameters &prm,
-                   const double      factor,
-                   const bool        interfaces);
+  reduced_strength(const Parameters                &prm,
+                   const double                     factor,
+                   const StrengthReductionSettings &what);
 
   // Runs the trials into <Output directory>/<Name>_srm/F<factor>/ and
   // writes strength_reduction.csv there; progress goes to out.
