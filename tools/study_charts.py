@@ -113,6 +113,9 @@ def main():
                 p84.append(qs[min(len(qs) - 1, int(0.84 * len(qs)))])
             ax.plot(mx, mean, "k", lw=2, label="suite mean")
             ax.plot(mx, p84, "k:", lw=2, label="84th pct")
+        values = [num(r[quantity]) for r in ok if num(r[quantity]) > 0]
+        if values and max(values) > 100 * min(values):
+            ax.set_yscale("log")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(quantity + (" (dashed: Newmark)"
                                   if quantity == "max_joint_slip_m" else ""))
@@ -146,13 +149,27 @@ def main():
         fig.savefig(os.path.join(folder, "fragility.png"), dpi=120)
         written.append("fragility.png")
 
-    pairs = [(num(r["newmark_slip_m"]), num(r["max_joint_slip_m"]))
-             for r in rows if r["status"] == "ok" and r["newmark_slip_m"]]
+    def newmark_pairs(column):
+        return [(num(r[column]), num(r["max_joint_slip_m"]))
+                for r in rows
+                if r["status"] == "ok" and r.get(column, "")]
+    pairs = newmark_pairs("newmark_slip_m")
+    site = newmark_pairs("newmark_site_slip_m")
     if pairs:
         fig, ax = plt.subplots(figsize=(4.5, 4.5))
-        ax.plot([p[0] for p in pairs], [p[1] for p in pairs], "o")
-        top = max(max(p) for p in pairs) or 1
-        ax.plot([0, top], [0, top], "k:", lw=0.8)
+        ax.plot([p[0] for p in pairs], [p[1] for p in pairs], "o",
+                label="Newmark on the input motion")
+        if site:
+            ax.plot([p[0] for p in site], [p[1] for p in site], "s",
+                    mfc="none", label="Newmark on the site motion")
+        every = [v for p in pairs + site for v in p if v > 0]
+        top = max(every) if every else 1
+        low = min(every) if every else 1
+        if top > 100 * low:
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+        ax.plot([low, top], [low, top], "k:", lw=0.8)
+        ax.legend(fontsize=7)
         ax.set_xlabel("Newmark rigid block slip [m]")
         ax.set_ylabel("FEM/DEM joint slip [m]")
         ax.grid(True, alpha=0.3)

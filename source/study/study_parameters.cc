@@ -151,6 +151,14 @@ namespace fdem::study
                         Patterns::Anything(),
                         "A probe of the scene (Probes/Names) whose peak "
                         "acceleration goes into the table; empty: none.");
+      prm.declare_entry("Site probe",
+                        "",
+                        Patterns::Anything(),
+                        "A probe of the scene (Probes/Names) whose x motion "
+                        "in the member's probes.csv drives a second rigid "
+                        "Newmark block (the site motion, e.g. at the base "
+                        "of the sliding block, beside the input motion); "
+                        "empty: none.");
     }
 
     void
@@ -343,6 +351,7 @@ namespace fdem::study
     p.runout_fraction = prm.get_double("Run-out mass fraction");
     p.runout_bodies   = split(prm.get("Run-out bodies"), ',');
     p.crest_probe     = trim(prm.get("Crest probe"));
+    p.site_probe      = trim(prm.get("Site probe"));
     prm.leave_subsection();
     check_consistent(p, scale);
     return p;

@@ -194,10 +194,24 @@ namespace fdem::study
       const auto             block = analysis::sliding_block(cm.geometry(),
                                                  cm.friction(),
                                                  cm.joint().cohesion);
+      const auto failed = [&](const analysis::NewmarkResult &res) {
+        return res.failed ||
+               (prm.failure_slip > 0 && res.final_slip > prm.failure_slip);
+      };
       const auto res   = analysis::newmark_sliding_block(block, cm.record());
       r.newmark_slip   = res.final_slip;
-      r.newmark_failed = res.failed || (prm.failure_slip > 0 &&
-                                        res.final_slip > prm.failure_slip);
+      r.newmark_failed = failed(res);
+      if (prm.site_probe.empty())
+        return;
+      // The same block on the motion the member computed at the site probe
+      // (its probes.csv, just written), low-pass filtered as
+      // 'Classical methods/Newmark record cutoff' says.
+      Parameters site       = p;
+      site.classical.record = prm.site_probe;
+      const auto on_site =
+        analysis::newmark_sliding_block(block, ClassicalMethods(site).record());
+      r.newmark_site_slip   = on_site.final_slip;
+      r.newmark_site_failed = failed(on_site);
     }
   } // namespace
 
@@ -290,7 +304,8 @@ namespace fdem::study
     h += ",realization,status,max_joint_slip_m,failed,failure_time_s,"
          "runout_max_m,runout_fraction_m,wall_energy_J_m,"
          "wall_peak_force_N_m,peak_crest_acc_g,fragments,newmark_slip_m,"
-         "newmark_failed,steps,end_time_s,wall_seconds,message";
+         "newmark_failed,newmark_site_slip_m,newmark_site_failed,steps,"
+         "end_time_s,wall_seconds,message";
     return h;
   }
 
@@ -320,7 +335,10 @@ namespace fdem::study
            num(r.peak_crest_acceleration) + "," + std::to_string(r.fragments) +
            "," + (r.newmark_slip >= 0 ? num(r.newmark_slip) : "") + "," +
            (r.newmark_slip >= 0 ? (r.newmark_failed ? "1" : "0") : "") + "," +
-           std::to_string(r.steps) + "," + num(r.end_time) + "," +
+           (r.newmark_site_slip >= 0 ? num(r.newmark_site_slip) : "") + "," +
+           (r.newmark_site_slip >= 0 ? (r.newmark_site_failed ? "1" : "0") :
+                                       "") +
+           "," + std::to_string(r.steps) + "," + num(r.end_time) + "," +
            num(r.wall_seconds) + "," + quoted(r.message);
     return row;
   }

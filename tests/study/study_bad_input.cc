@@ -1,5 +1,5 @@
-// Bad input to a study, run serially: a missing record and a sweep over an
-// entry that does not exist stop the study before any run with a message
+// Bad input to a study, run serially: a missing record, a sweep over an
+// entry that does not exist and a site probe the scene does not have stop the study before any run with a message
 // that names them; a member that blows up (a base velocity that divides by
 // zero after 0.05 s, which inverts an element) is reported in its row while the
 // other member runs to the end; a second run of the study skips both finished
@@ -88,6 +88,14 @@ main(int argc, char **argv)
   log.check_true("names the member and the entry",
                  contains(m_entry, "member m000") &&
                    contains(m_entry, "Peak friction angel"));
+
+  fdem_test::write_text("no_probe.prm",
+                        study("no_probe", "  set Site probe = no_such_probe\n"));
+  const auto m_probe = error_of("no_probe.prm");
+  std::cout << "site probe not in the scene: " << m_probe << "\n";
+  log.check_true("names the probe and the entry",
+                 contains(m_probe, "no_such_probe") &&
+                   contains(m_probe, "Study/Site probe"));
 
   fdem_test::write_text(
     "blow.prm",

@@ -78,6 +78,7 @@ namespace fdem::study
     double                   runout_fraction;
     std::vector<std::string> runout_bodies;
     std::string              crest_probe;
+    std::string              site_probe;
 
     static StudyParameters
     from_file(const std::string &file);
@@ -130,6 +131,8 @@ namespace fdem::study
     unsigned int  fragments               = 0;
     double        newmark_slip            = -1.; // -1: not computed
     bool          newmark_failed          = false;
+    double        newmark_site_slip       = -1.; // -1: not computed
+    bool          newmark_site_failed     = false;
     unsigned long steps                   = 0;
     double        end_time                = 0.;
     double        wall_seconds            = 0.;
