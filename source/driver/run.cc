@@ -90,7 +90,10 @@ namespace fdem
         if (csv_due)
           {
             m.outputs->write(m, When::series);
-            rc.csv_written(s.time, m.outputs->moving_kinetic());
+            rc.csv_written(s.time,
+                           m.outputs->moving_kinetic(),
+                           m.prm.time.stop_joint_slip > 0 ? largest_joint_slip() :
+                                                            0.);
           }
         if (vtu_due || (rc.settled() && m.prm.output.write_vtu))
           {
@@ -111,6 +114,7 @@ namespace fdem
       }
     r.stopped_by_step_limit = rc.stopped_by_step_limit(s.time);
     r.settled               = rc.settled();
+    r.slipped               = rc.slipped();
     if (r.stopped_by_step_limit)
       write_checkpoint();
     const double wall = rc.wall_seconds();

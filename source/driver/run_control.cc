@@ -34,7 +34,7 @@ namespace fdem
   bool
   RunControl::running(const double time) const
   {
-    return time < t_end - eps && n < max_steps && !settled_;
+    return time < t_end - eps && n < max_steps && !settled_ && !slipped_;
   }
 
   bool
@@ -58,9 +58,12 @@ namespace fdem
   }
 
   bool
-  RunControl::csv_written(const double time, const double moving_kinetic)
+  RunControl::csv_written(const double time,
+                          const double moving_kinetic,
+                          const double joint_slip)
   {
     const auto &tp = prm->time;
+    slipped_ = tp.stop_joint_slip > 0 && joint_slip > tp.stop_joint_slip;
     // The run-out is over once the motion has died down.
     peak_kinetic = std::max(peak_kinetic, moving_kinetic);
     settled_     = tp.stop_kinetic_fraction > 0 && time >= tp.earliest_stop &&

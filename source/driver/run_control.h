@@ -32,10 +32,11 @@ namespace fdem
     // The health checks run every 'Time/Check interval' steps.
     bool
     check_due() const;
-    // The run-out stop: after each CSV row, with the kinetic energy of the
-    // moving bodies. Returns whether the motion has died down.
+    // The run-out stop and the slip stop: after each CSV row, with the
+    // kinetic energy of the moving bodies and the largest joint slip.
+    // Returns whether the motion has died down.
     bool
-    csv_written(double time, double moving_kinetic);
+    csv_written(double time, double moving_kinetic, double joint_slip);
     void
     vtu_written(double time);
     // Every so many steps or minutes, or on a signal (signal() then says
@@ -71,6 +72,12 @@ namespace fdem
     {
       return settled_;
     }
+    // A joint slipped more than 'Time/Stop above joint slip'.
+    bool
+    slipped() const
+    {
+      return slipped_;
+    }
     int
     signal() const
     {
@@ -101,6 +108,7 @@ namespace fdem
     // a restarted run measures its peak again).
     double peak_kinetic = 0;
     bool   settled_     = false;
+    bool   slipped_     = false;
     int    stop_signal  = 0;
     using Clock         = std::chrono::steady_clock;
     Clock::time_point t0, last_print, last_checkpoint;

@@ -84,6 +84,19 @@ namespace fdem
     return out;
   }
 
+  double
+  Simulation::largest_joint_slip() const
+  {
+    static const std::string suffix = " max slip";
+    double                   slip   = 0;
+    for (const auto &[what, value] : joint_values())
+      if (what.size() > suffix.size() &&
+          what.compare(what.size() - suffix.size(), suffix.size(), suffix) ==
+            0)
+        slip = std::max(slip, value);
+    return slip;
+  }
+
   const PotentialContactForce &
   Simulation::contact() const
   {

@@ -205,6 +205,15 @@ namespace fdem
                       "Simulated time before which 'Stop below kinetic "
                       "energy' does not stop the run (e.g. the end of the "
                       "shaking) [s].");
+    prm.declare_entry("Stop above joint slip",
+                      "0",
+                      Double(0),
+                      "The run stops (before the end time) at the first CSV "
+                      "output at which the largest slip of any joint "
+                      "(joints.csv, '<joint> max slip') exceeds this: the "
+                      "slope has failed, and a design study need not follow "
+                      "the run-out ('Study/Stop at failure'); 0 turns it "
+                      "off [m].");
     prm.leave_subsection();
   }
 
@@ -222,6 +231,7 @@ namespace fdem
 
     stop_kinetic_fraction = prm.get_double("Stop below kinetic energy");
     earliest_stop         = prm.get_double("Earliest stop");
+    stop_joint_slip       = prm.get_double("Stop above joint slip");
     prm.leave_subsection();
   }
 

@@ -84,10 +84,7 @@ namespace fdem::study
           Simulation sim(p);
           sim.initialize();
           sim.run();
-          for (const auto &[what, value] : sim.joint_values())
-            if (what.size() > 9 &&
-                what.compare(what.size() - 9, 9, " max slip") == 0)
-              t.slip = std::max(t.slip, value);
+          t.slip              = sim.largest_joint_slip();
           const NodalState &s = sim.state();
           for (std::size_t i = 0; i < s.n_nodes(); ++i)
             t.displacement =

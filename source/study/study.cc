@@ -184,6 +184,9 @@ namespace fdem::study
               if (prm.realizations > 1)
                 for (const auto &e : prm.seed_entries)
                   m.entries.emplace_back(e, std::to_string(prm.base_seed + k));
+              if (prm.stop_at_failure && prm.failure_slip > 0)
+                m.entries.emplace_back("Time/Stop above joint slip",
+                                       exact(prm.failure_slip));
               m.entries.emplace_back("Scene/Name", m.name);
               m.entries.emplace_back("Scene/Output directory",
                                      directory() + "/members");

@@ -135,6 +135,15 @@ namespace fdem::study
                         Patterns::Double(0),
                         "A member also fails if the run-out at the end "
                         "exceeds this [m]; 0: not a criterion.");
+      prm.declare_entry("Stop at failure",
+                        "false",
+                        Patterns::Bool(),
+                        "A member stops once its joint slip exceeds 'Failure "
+                        "slip' (the scene's 'Time/Stop above joint slip'): "
+                        "the failure flag and time are what an IDA or a "
+                        "fragility needs, and the run-out after the failure "
+                        "is then not followed (the slip and run-out in the "
+                        "table are those at the stop).");
       prm.declare_entry("Run-out mass fraction",
                         "0.1",
                         Patterns::Double(0, 1),
@@ -348,6 +357,7 @@ namespace fdem::study
     p.base_seed       = prm.get_integer("Base seed");
     p.failure_slip    = prm.get_double("Failure slip");
     p.failure_runout  = prm.get_double("Failure run-out");
+    p.stop_at_failure = prm.get_bool("Stop at failure");
     p.runout_fraction = prm.get_double("Run-out mass fraction");
     p.runout_bodies   = split(prm.get("Run-out bodies"), ',');
     p.crest_probe     = trim(prm.get("Crest probe"));

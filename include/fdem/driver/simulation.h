@@ -38,6 +38,7 @@ namespace fdem
     int  stop_signal           = 0;
     bool stopped_by_step_limit = false;
     bool settled               = false;
+    bool slipped = false; // stopped by 'Time/Stop above joint slip'
     // The last checkpoint the run wrote (empty: none).
     std::string checkpoint;
   };
@@ -118,6 +119,10 @@ namespace fdem
     // contributors' series() (columns of energy.csv).
     std::vector<std::pair<std::string, double>>
     joint_values() const;
+    // The largest of the joints' "<joint> max slip" values (0 without
+    // joints) [m].
+    double
+    largest_joint_slip() const;
     // The contact contributor (search, joint points), for tests and tools.
     const PotentialContactForce &
     contact() const;

@@ -52,6 +52,7 @@ namespace fdem
     // its peak, after the earliest stop time (0: off).
     double stop_kinetic_fraction;
     double earliest_stop;
+    double stop_joint_slip; // [m], 0: off
     static void
     declare(dealii::ParameterHandler &prm);
     void

@@ -75,6 +75,7 @@ namespace fdem::study
 
     double                   failure_slip;
     double                   failure_runout;
+    bool                     stop_at_failure;
     double                   runout_fraction;
     std::vector<std::string> runout_bodies;
     std::string              crest_probe;
