@@ -64,55 +64,56 @@ namespace fdem::analysis
     return m;
   }
 
+  OscillatorStep::OscillatorStep(const double period,
+                                 const double zeta,
+                                 const double dt)
+  {
+    const double w  = 2 * M_PI / period;
+    const double k  = w * w;
+    const double sq = std::sqrt(1 - zeta * zeta);
+    const double wd = w * sq;
+    const double e  = std::exp(-zeta * w * dt);
+    const double s  = std::sin(wd * dt);
+    const double c  = std::cos(wd * dt);
+    const double r  = zeta / sq;
+
+    A = e * (r * s + c);
+    B = e * s / wd;
+    C =
+      (2 * zeta / (w * dt) + e * (((1 - 2 * zeta * zeta) / (wd * dt) - r) * s -
+                                  (1 + 2 * zeta / (w * dt)) * c)) /
+      k;
+    D =
+      (1 - 2 * zeta / (w * dt) +
+       e * ((2 * zeta * zeta - 1) / (wd * dt) * s + 2 * zeta / (w * dt) * c)) /
+      k;
+    Ap = -e * w / sq * s;
+    Bp = e * (c - r * s);
+    Cp = (-1 / dt + e * ((w / sq + zeta / (dt * sq)) * s + c / dt)) / k;
+    Dp = (1 - e * (r * s + c)) / (k * dt);
+  }
+
   namespace
   {
-    // Peak |u| of the oscillator under the uniformly sampled record, by the
-    // recurrence of Chopra (2012), table 5.2.1 (unit mass, k = omega^2,
-    // load p = -a_g).
+    // Peak |u| of the oscillator under the uniformly sampled record.
     double
     peak_displacement(const std::vector<double> &ag,
                       const double               dt,
                       const double               period,
                       const double               zeta)
     {
-      const double w  = 2 * M_PI / period;
-      const double k  = w * w;
-      const double sq = std::sqrt(1 - zeta * zeta);
-      const double wd = w * sq;
-      const double e  = std::exp(-zeta * w * dt);
-      const double s  = std::sin(wd * dt);
-      const double c  = std::cos(wd * dt);
-      const double r  = zeta / sq;
-
-      const double A = e * (r * s + c);
-      const double B = e * s / wd;
-      const double C = (2 * zeta / (w * dt) +
-                        e * (((1 - 2 * zeta * zeta) / (wd * dt) - r) * s -
-                             (1 + 2 * zeta / (w * dt)) * c)) /
-                       k;
-      const double D = (1 - 2 * zeta / (w * dt) +
-                        e * ((2 * zeta * zeta - 1) / (wd * dt) * s +
-                             2 * zeta / (w * dt) * c)) /
-                       k;
-      const double Ap = -e * w / sq * s;
-      const double Bp = e * (c - r * s);
-      const double Cp =
-        (-1 / dt + e * ((w / sq + zeta / (dt * sq)) * s + c / dt)) / k;
-      const double Dp = (1 - e * (r * s + c)) / (k * dt);
-
-      double u = 0, ud = 0, peak = 0;
+      const OscillatorStep step(period, zeta, dt);
+      double               u = 0, ud = 0, peak = 0;
       // The record, then zeros for one period of free vibration.
       const std::size_t n_free =
         static_cast<std::size_t>(std::ceil(period / dt)) + 1;
       const std::size_t n = ag.size() + n_free;
       for (std::size_t i = 0; i + 1 < n; ++i)
         {
-          const double p0 = i < ag.size() ? -ag[i] : 0.;
-          const double p1 = i + 1 < ag.size() ? -ag[i + 1] : 0.;
-          const double u1 = A * u + B * ud + C * p0 + D * p1;
-          ud              = Ap * u + Bp * ud + Cp * p0 + Dp * p1;
-          u               = u1;
-          peak            = std::max(peak, std::abs(u));
+          const double a0 = i < ag.size() ? ag[i] : 0.;
+          const double a1 = i + 1 < ag.size() ? ag[i + 1] : 0.;
+          step.advance(u, ud, a0, a1);
+          peak = std::max(peak, std::abs(u));
         }
       return peak;
     }

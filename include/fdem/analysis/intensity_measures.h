@@ -59,6 +59,31 @@ namespace fdem::analysis
                     const double       period,
                     const double       damping_ratio = 0.05);
 
+  // One step of the exact recurrence for u'' + 2 zeta omega u' + omega^2 u
+  // = -a(t) over an interval dt in which a(t) is linear (Nigam & Jennings
+  // 1969; Chopra 2012, table 5.2.1, unit mass, k = omega^2, load p = -a):
+  // what spectral_ordinate() runs, shared with the spectral matching of
+  // synthetic records (synthetic_record.h), which needs the whole response.
+  class OscillatorStep
+  {
+  public:
+    OscillatorStep(const double period, const double zeta, const double dt);
+
+    // (u, u') at the end of the interval from their values at its start
+    // and the ground acceleration a0 at its start and a1 at its end.
+    void
+    advance(double &u, double &ud, const double a0, const double a1) const
+    {
+      const double p0 = -a0, p1 = -a1;
+      const double u1 = A * u + B * ud + C * p0 + D * p1;
+      ud              = Ap * u + Bp * ud + Cp * p0 + Dp * p1;
+      u               = u1;
+    }
+
+  private:
+    double A, B, C, D, Ap, Bp, Cp, Dp;
+  };
+
   // The spectrum at each of the periods.
   std::vector<SpectralOrdinate>
   response_spectrum(const TimeHistory         &acceleration,
