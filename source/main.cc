@@ -25,6 +25,10 @@
 //                               levels x sweeps x realizations), on the
 //                               ranks of mpirun if started by it
 //                               (doc/studies.md)
+//   fdem --synthetic-record records.prm
+//                               write spectrum-compatible synthetic
+//                               records (EC8 target) as AT2 files
+//                               (doc/studies.md)
 #include <fdem/analysis/classical_methods.h>
 #include <fdem/analysis/planar_block.h>
 #include <fdem/base/checkpoint.h>
@@ -33,6 +37,7 @@
 #include <fdem/scene/parameters.h>
 #include <fdem/study/strength_reduction.h>
 #include <fdem/study/study.h>
+#include <fdem/study/synthetic_record_file.h>
 
 #include <csignal>
 #include <cstdio>
@@ -55,6 +60,7 @@ namespace
                  "[scene.prm]\n"
                  "       [mpirun -np N] fdem [--threads N] --study "
                  "study.prm\n"
+                 "       fdem --synthetic-record records.prm\n"
                  "       fdem --print-parameters | --describe-parameters\n";
   }
 
@@ -135,7 +141,7 @@ main(int argc, char **argv)
   unsigned int threads = 1;
   if (const char *env = std::getenv("FDEM_THREADS"))
     threads = std::max(1, std::atoi(env));
-  std::string                            scene, method = "fdem", restart, study;
+  std::string scene, method = "fdem", restart, study, synthetic;
   fdem::study::StrengthReductionSettings srm;
   bool print = false, describe = false, overwrite = false;
   for (int i = 1; i < argc; ++i)
@@ -155,6 +161,8 @@ main(int argc, char **argv)
         restart = argv[++i];
       else if (a == "--study" && i + 1 < argc)
         study = argv[++i];
+      else if (a == "--synthetic-record" && i + 1 < argc)
+        synthetic = argv[++i];
       else if (a == "--srm" && i + 1 < argc)
         {
           // low,high[,tolerance[,slip limit]] of the strength reduction.
@@ -190,6 +198,8 @@ main(int argc, char **argv)
     }
   if (!study.empty())
     return fdem::study::run_study(study, std::cout);
+  if (!synthetic.empty())
+    return fdem::study::run_synthetic_record(synthetic, std::cout);
   if (scene.empty() && restart.empty())
     {
       usage();
