@@ -78,9 +78,8 @@ main()
                   err,
                   r.iterations);
       log.check_true(name + ": max error over 0.1-2 s < 10 %", err < 0.1);
-      char rounded[64];
-      std::snprintf(rounded, sizeof(rounded), "%.0f", 100 * err);
-      log.line(name + ": max error " + rounded + " %");
+      // The value itself goes to the console only: its rounding would
+      // tie the expected output to this machine's floating point.
       log.check_relative(name + ": PGA / (S a_g)",
                          r.acceleration.peak_abs() / (1.2 * ag),
                          1.,
