@@ -252,17 +252,4 @@ namespace fdem
     fdem::transfer(g, loading, "load_x0", load_x0);
     fdem::transfer(g, loading, "load_y0", load_y0);
   }
-
-  void
-  AbsorbingBoundary::save(const CheckpointGroup &g) const
-  {
-    // Saving reads the members only.
-    const_cast<AbsorbingBoundary *>(this)->transfer(g, false);
-  }
-
-  void
-  AbsorbingBoundary::load(const CheckpointGroup &g)
-  {
-    transfer(g, true);
-  }
 } // namespace fdem

@@ -1,6 +1,6 @@
 #include <deal.II/base/function_parser.h>
 
-#include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/base/errors.h>
 #include <fdem/boundary/kinematic_constraints.h>
 
@@ -368,14 +368,8 @@ namespace fdem
   }
 
   void
-  KinematicConstraints::save(const CheckpointGroup &g) const
+  KinematicConstraints::transfer(const CheckpointGroup &g, const bool loading)
   {
-    g.write("work", work_);
-  }
-
-  void
-  KinematicConstraints::load(const CheckpointGroup &g)
-  {
-    g.read("work", work_);
+    fdem::transfer(g, loading, "work", work_);
   }
 } // namespace fdem

@@ -361,7 +361,7 @@ namespace fdem
         for (unsigned int j = incidence.begin[i]; j < incidence.begin[i + 1];
              ++j)
           {
-            // A broken interface's slots hold zeros (end_step(), load()).
+            // A broken interface's slots hold zeros (end_step(), after_load()).
             const unsigned int slot = incidence.slots[j];
             fx += bx[slot];
             fy += by[slot];

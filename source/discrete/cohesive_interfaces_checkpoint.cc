@@ -1,6 +1,6 @@
 // The checkpoint of the cohesive interfaces: their states, damage,
 // histories and crack records.
-#include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/discrete/cohesive_interfaces.h>
 
 #include <algorithm>
@@ -9,65 +9,50 @@
 namespace fdem
 {
   void
-  CohesiveInterfaces::save(const CheckpointGroup &g) const
+  CohesiveInterfaces::transfer(const CheckpointGroup &g, const bool loading)
   {
-    g.write("n_interfaces", static_cast<unsigned long>(n_interfaces()));
-    g.write("state", state);
-    g.write("damage", damage);
-    write_member(g, "previous_o", previous, &PointState::o);
-    write_member(g, "previous_s", previous, &PointState::s);
-    write_member(g, "previous_sigma", previous, &PointState::sigma);
-    write_member(g, "previous_tau", previous, &PointState::tau);
-    write_member(g, "previous_D", previous, &PointState::D);
-    g.write("energy_I", energy_I);
-    g.write("energy_II", energy_II);
-    write_member(g, "crack_time", cracks, &Crack::time);
-    write_member(g, "crack_mode", cracks, &Crack::mode);
-    write_member(g, "crack_mode_I_fraction", cracks, &Crack::mode_I_fraction);
-    write_member(g, "crack_energy", cracks, &Crack::energy);
-    write_member(g, "crack_length", cracks, &Crack::length);
-    g.write("active", active);
-    g.write("damaged", damaged_list);
-    g.write("broken", broken_list);
-    g.write("version", static_cast<unsigned long>(version));
-    g.write("broken_energy", broken_energy);
-    g.write("broken_length", broken_length);
-  }
-
-  void
-  CohesiveInterfaces::load(const CheckpointGroup &g)
-  {
-    unsigned long n = 0;
-    g.read("n_interfaces", n);
-    if (n != n_interfaces())
+    unsigned long n = n_interfaces();
+    fdem::transfer(g, loading, "n_interfaces", n);
+    if (loading && n != n_interfaces())
       throw InputError(g.file() + ": the checkpoint has " + std::to_string(n) +
                        " cohesive interfaces, the scene " +
                        std::to_string(n_interfaces()));
-    g.read("state", state);
-    g.read("damage", damage);
-    read_member(g, "previous_o", previous, &PointState::o);
-    read_member(g, "previous_s", previous, &PointState::s);
-    read_member(g, "previous_sigma", previous, &PointState::sigma);
-    read_member(g, "previous_tau", previous, &PointState::tau);
-    read_member(g, "previous_D", previous, &PointState::D);
-    g.read("energy_I", energy_I);
-    g.read("energy_II", energy_II);
-    read_member(g, "crack_time", cracks, &Crack::time);
-    read_member(g, "crack_mode", cracks, &Crack::mode);
-    read_member(g, "crack_mode_I_fraction", cracks, &Crack::mode_I_fraction);
-    read_member(g, "crack_energy", cracks, &Crack::energy);
-    read_member(g, "crack_length", cracks, &Crack::length);
-    g.read("active", active);
-    g.read("damaged", damaged_list);
-    g.read("broken", broken_list);
-    g.read("version", version);
-    g.read("broken_energy", broken_energy);
-    g.read("broken_length", broken_length);
+    fdem::transfer(g, loading, "state", state);
+    fdem::transfer(g, loading, "damage", damage);
+    transfer_member(g, loading, "previous_o", previous, &PointState::o);
+    transfer_member(g, loading, "previous_s", previous, &PointState::s);
+    transfer_member(g, loading, "previous_sigma", previous, &PointState::sigma);
+    transfer_member(g, loading, "previous_tau", previous, &PointState::tau);
+    transfer_member(g, loading, "previous_D", previous, &PointState::D);
+    fdem::transfer(g, loading, "energy_I", energy_I);
+    fdem::transfer(g, loading, "energy_II", energy_II);
+    transfer_member(g, loading, "crack_time", cracks, &Crack::time);
+    transfer_member(g, loading, "crack_mode", cracks, &Crack::mode);
+    transfer_member(
+      g, loading, "crack_mode_I_fraction", cracks, &Crack::mode_I_fraction);
+    transfer_member(g, loading, "crack_energy", cracks, &Crack::energy);
+    transfer_member(g, loading, "crack_length", cracks, &Crack::length);
+    fdem::transfer(g, loading, "active", active);
+    fdem::transfer(g, loading, "damaged", damaged_list);
+    fdem::transfer(g, loading, "broken", broken_list);
+    fdem::transfer(g, loading, "version", version);
+    fdem::transfer(g, loading, "broken_energy", broken_energy);
+    fdem::transfer(g, loading, "broken_length", broken_length);
+    if (loading)
+      after_load(g.file());
+  }
+
+  void
+  CohesiveInterfaces::after_load(const std::string &file)
+  {
+    const std::size_t n = n_interfaces();
     if (state.size() != n || damage.size() != 2 * n ||
         previous.size() != 2 * n || cracks.size() != n)
-      throw InputError(g.file() +
+      throw InputError(file +
                        ": the cohesive interfaces of the checkpoint do not "
                        "match the scene");
+    // What the next add_forces rebuilds: no trial state, the broken
+    // interfaces' force slots zero.
     trial.assign(2 * n, PointState());
     newly_damaged.clear();
     have_trial = false;

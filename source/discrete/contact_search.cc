@@ -1,4 +1,4 @@
-#include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/base/errors.h>
 #include <fdem/base/parallel.h>
 #include <fdem/discrete/contact_search.h>
@@ -295,71 +295,39 @@ namespace fdem
   }
 
   void
-  ContactSearch::save(const CheckpointGroup &g) const
+  ContactSearch::transfer(const CheckpointGroup &g, const bool loading)
   {
-    g.write("n_rigid_points", static_cast<unsigned long>(rigid_x.size()));
-    std::vector<unsigned int> points;
-    for (const auto &t : triangles_)
-      points.insert(points.end(), t.point.begin(), t.point.end());
-    g.write("triangle_points", points);
-    write_member(g, "triangle_owner", triangles_, &Triangle::owner);
-    write_member(g, "triangle_cell", triangles_, &Triangle::cell);
-    write_member(g, "triangle_group", triangles_, &Triangle::group);
-    write_member(g, "triangle_free_edges", triangles_, &Triangle::free_edges);
-    write_member(g, "triangle_rigid", triangles_, &Triangle::rigid);
-    std::vector<unsigned int> pairs;
-    for (const auto &[i, j] : candidates_)
-      {
-        pairs.push_back(i);
-        pairs.push_back(j);
-      }
-    g.write("candidates", pairs);
-    g.write("moving", moving);
-    g.write("x_built", x_built);
-    g.write("y_built", y_built);
-    g.write("dirty", static_cast<unsigned long>(dirty));
-    g.write("rebuilds", rebuilds);
-    g.write("version", version_);
-  }
-
-  void
-  ContactSearch::load(const CheckpointGroup &g)
-  {
-    unsigned long n_rigid = 0;
-    g.read("n_rigid_points", n_rigid);
-    if (n_rigid != rigid_x.size())
+    unsigned long n_rigid = rigid_x.size();
+    fdem::transfer(g, loading, "n_rigid_points", n_rigid);
+    if (loading && n_rigid != rigid_x.size())
       throw InputError(g.file() + ": the rigid walls of the checkpoint (" +
                        std::to_string(n_rigid) +
                        " points) differ from the scene's (" +
                        std::to_string(rigid_x.size()) + ")");
-    std::vector<unsigned int> points, pairs;
-    g.read("triangle_points", points);
-    read_member(g, "triangle_owner", triangles_, &Triangle::owner);
-    read_member(g, "triangle_cell", triangles_, &Triangle::cell);
-    read_member(g, "triangle_group", triangles_, &Triangle::group);
-    read_member(g, "triangle_free_edges", triangles_, &Triangle::free_edges);
-    read_member(g, "triangle_rigid", triangles_, &Triangle::rigid);
-    if (points.size() != 3 * triangles_.size())
-      throw InputError(g.file() + ": bad contact triangles in the checkpoint");
-    for (std::size_t t = 0; t < triangles_.size(); ++t)
-      for (unsigned int k = 0; k < 3; ++k)
-        {
-          triangles_[t].point[k] = points[3 * t + k];
-          if (points[3 * t + k] >= n_nodes + rigid_x.size())
-            throw InputError(g.file() +
-                             ": a contact triangle of the checkpoint names a "
-                             "node that the scene does not have");
-        }
-    g.read("candidates", pairs);
-    candidates_.clear();
-    for (std::size_t q = 0; q + 1 < pairs.size(); q += 2)
-      candidates_.emplace_back(pairs[q], pairs[q + 1]);
-    g.read("moving", moving);
-    g.read("x_built", x_built);
-    g.read("y_built", y_built);
-    g.read("dirty", dirty);
-    g.read("rebuilds", rebuilds);
-    g.read("version", version_);
+    auto &t = triangles_;
+    transfer_member(g, loading, "triangle_owner", t, &Triangle::owner);
+    transfer_member(g, loading, "triangle_cell", t, &Triangle::cell);
+    transfer_member(g, loading, "triangle_group", t, &Triangle::group);
+    transfer_member(
+      g, loading, "triangle_free_edges", t, &Triangle::free_edges);
+    transfer_member(g, loading, "triangle_rigid", t, &Triangle::rigid);
+    // Three per triangle, after the members that sized the list.
+    transfer_member(g, loading, "triangle_points", t, &Triangle::point);
+    fdem::transfer(g, loading, "candidates", candidates_);
+    fdem::transfer(g, loading, "moving", moving);
+    fdem::transfer(g, loading, "x_built", x_built);
+    fdem::transfer(g, loading, "y_built", y_built);
+    fdem::transfer(g, loading, "dirty", dirty);
+    fdem::transfer(g, loading, "rebuilds", rebuilds);
+    fdem::transfer(g, loading, "version", version_);
+    if (!loading)
+      return;
+    for (const auto &tri : t)
+      for (const unsigned int p : tri.point)
+        if (p >= n_nodes + rigid_x.size())
+          throw InputError(g.file() +
+                           ": a contact triangle of the checkpoint names a "
+                           "node that the scene does not have");
     resync_surfaces();
   }
 } // namespace fdem

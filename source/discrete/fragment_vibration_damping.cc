@@ -1,4 +1,4 @@
-#include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/discrete/fragment_vibration_damping.h>
 
 #include <algorithm>
@@ -72,14 +72,9 @@ namespace fdem
   }
 
   void
-  FragmentVibrationDamping::save(const CheckpointGroup &g) const
+  FragmentVibrationDamping::transfer(const CheckpointGroup &g,
+                                     const bool             loading)
   {
-    g.write("dissipated", dissipated);
-  }
-
-  void
-  FragmentVibrationDamping::load(const CheckpointGroup &g)
-  {
-    g.read("dissipated", dissipated);
+    fdem::transfer(g, loading, "dissipated", dissipated);
   }
 } // namespace fdem

@@ -1,3 +1,4 @@
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/base/errors.h>
 #include <fdem/discrete/joint_bonds.h>
 
@@ -122,37 +123,15 @@ namespace fdem
   }
 
   void
-  JointBonds::save(const CheckpointGroup &g) const
+  JointBonds::transfer(const CheckpointGroup &g, const bool loading)
   {
-    g.write("bonds_built", static_cast<unsigned long>(built_));
-    write_member(g, "bond_joint", bonds_, &JointBond::joint);
-    write_member(g, "bond_a", bonds_, &JointBond::a);
-    write_member(g, "bond_b", bonds_, &JointBond::b);
-    write_member(g, "bond_length", bonds_, &JointBond::length);
-    write_member(g, "bond_intact", bonds_, &JointBond::intact);
-    std::vector<double> normals;
-    for (const auto &b : bonds_)
-      normals.insert(normals.end(), {b.n[0], b.n[1]});
-    g.write("bond_normal", normals);
-  }
-
-  void
-  JointBonds::load(const CheckpointGroup &g)
-  {
-    g.read("bonds_built", built_);
-    read_member(g, "bond_joint", bonds_, &JointBond::joint);
-    read_member(g, "bond_a", bonds_, &JointBond::a);
-    read_member(g, "bond_b", bonds_, &JointBond::b);
-    read_member(g, "bond_length", bonds_, &JointBond::length);
-    read_member(g, "bond_intact", bonds_, &JointBond::intact);
-    std::vector<double> normals;
-    g.read("bond_normal", normals);
-    if (normals.size() != 2 * bonds_.size())
-      throw InputError(g.file() + ": bad contact state in the checkpoint");
-    for (std::size_t k = 0; k < bonds_.size(); ++k)
-      {
-        bonds_[k].n[0] = normals[2 * k];
-        bonds_[k].n[1] = normals[2 * k + 1];
-      }
+    fdem::transfer(g, loading, "bonds_built", built_);
+    transfer_member(g, loading, "bond_joint", bonds_, &JointBond::joint);
+    transfer_member(g, loading, "bond_a", bonds_, &JointBond::a);
+    transfer_member(g, loading, "bond_b", bonds_, &JointBond::b);
+    transfer_member(g, loading, "bond_length", bonds_, &JointBond::length);
+    transfer_member(g, loading, "bond_intact", bonds_, &JointBond::intact);
+    // Two values per bond, after a member that sized the list.
+    transfer_member(g, loading, "bond_normal", bonds_, &JointBond::n);
   }
 } // namespace fdem

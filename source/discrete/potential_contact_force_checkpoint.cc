@@ -1,4 +1,4 @@
-#include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/base/errors.h>
 #include <fdem/discrete/potential_contact_force.h>
 
@@ -8,80 +8,64 @@
 namespace fdem
 {
   void
-  PotentialContactForce::save(const CheckpointGroup &g) const
+  PotentialContactForce::transfer(const CheckpointGroup &g, const bool loading)
   {
-    search_.save(g.group("search"));
-    write_member(g, "key_owner", keys, &Key::owner);
-    write_member(g, "key_cell", keys, &Key::cell);
-    write_member(g, "key_group", keys, &Key::group);
-    g.write("key_begin", key_begin);
-    write_member(g, "history_T", history, &History::T);
-    write_member(g, "history_a_max", history, &History::a_max);
-    write_member(g, "history_k", history, &History::k);
-    const auto &jp = joint_points_;
-    write_member(g, "joint_point_joint", jp, &JointPoint::joint);
-    write_member(g, "joint_point_owner", jp, &JointPoint::owner);
-    write_member(g, "joint_point_cell", jp, &JointPoint::cell);
-    write_member(g, "joint_point_a", jp, &JointPoint::a);
-    write_member(g, "joint_point_b", jp, &JointPoint::b);
-    write_member(g, "joint_point_length", jp, &JointPoint::length);
-    write_member(g, "joint_point_slip", jp, &JointPoint::slip);
-    write_member(g, "joint_point_shear", jp, &JointPoint::shear);
-    write_member(g, "joint_point_normal", jp, &JointPoint::normal);
-    write_member(g, "joint_point_in_contact", jp, &JointPoint::in_contact);
-    write_member(g, "joint_point_touched", jp, &JointPoint::touched);
-    bonds_.save(g);
-    g.write("dissipated_friction", dissipated_friction);
-    g.write("dissipated_impact", dissipated_impact);
-    g.write("dissipated_joint", dissipated_joint);
-    rigid_damping.save(g.group("rigid_body_damping"));
-    const auto &o = largest_overlap_;
-    g.write(
-      "largest_overlap",
-      std::vector<double>{o.a, double(o.owner), double(o.other), o.x, o.y});
-    walls_.save(g);
+    search_.transfer(g.group("search"), loading);
+    transfer_member(g, loading, "key_owner", keys, &Key::owner);
+    transfer_member(g, loading, "key_cell", keys, &Key::cell);
+    transfer_member(g, loading, "key_group", keys, &Key::group);
+    fdem::transfer(g, loading, "key_begin", key_begin);
+    transfer_member(g, loading, "history_T", history, &History::T);
+    transfer_member(g, loading, "history_a_max", history, &History::a_max);
+    transfer_member(g, loading, "history_k", history, &History::k);
+    using P  = JointPoint;
+    auto &jp = joint_points_;
+    transfer_member(g, loading, "joint_point_joint", jp, &P::joint);
+    transfer_member(g, loading, "joint_point_owner", jp, &P::owner);
+    transfer_member(g, loading, "joint_point_cell", jp, &P::cell);
+    transfer_member(g, loading, "joint_point_a", jp, &P::a);
+    transfer_member(g, loading, "joint_point_b", jp, &P::b);
+    transfer_member(g, loading, "joint_point_length", jp, &P::length);
+    transfer_member(g, loading, "joint_point_slip", jp, &P::slip);
+    transfer_member(g, loading, "joint_point_shear", jp, &P::shear);
+    transfer_member(g, loading, "joint_point_normal", jp, &P::normal);
+    transfer_member(g, loading, "joint_point_in_contact", jp, &P::in_contact);
+    transfer_member(g, loading, "joint_point_touched", jp, &P::touched);
+    bonds_.transfer(g, loading);
+    fdem::transfer(g, loading, "dissipated_friction", dissipated_friction);
+    fdem::transfer(g, loading, "dissipated_impact", dissipated_impact);
+    fdem::transfer(g, loading, "dissipated_joint", dissipated_joint);
+    rigid_damping.transfer(g.group("rigid_body_damping"), loading);
+    transfer_overlap(g, loading);
+    walls_.transfer(g, loading);
+    if (loading)
+      after_load(g.file());
   }
 
   void
-  PotentialContactForce::load(const CheckpointGroup &g)
+  PotentialContactForce::transfer_overlap(const CheckpointGroup &g,
+                                          const bool             loading)
   {
-    search_.load(g.group("search"));
-    read_member(g, "key_owner", keys, &Key::owner);
-    read_member(g, "key_cell", keys, &Key::cell);
-    read_member(g, "key_group", keys, &Key::group);
-    g.read("key_begin", key_begin);
-    read_member(g, "history_T", history, &History::T);
-    read_member(g, "history_a_max", history, &History::a_max);
-    read_member(g, "history_k", history, &History::k);
-    auto &jp = joint_points_;
-    read_member(g, "joint_point_joint", jp, &JointPoint::joint);
-    read_member(g, "joint_point_owner", jp, &JointPoint::owner);
-    read_member(g, "joint_point_cell", jp, &JointPoint::cell);
-    read_member(g, "joint_point_a", jp, &JointPoint::a);
-    read_member(g, "joint_point_b", jp, &JointPoint::b);
-    read_member(g, "joint_point_length", jp, &JointPoint::length);
-    read_member(g, "joint_point_slip", jp, &JointPoint::slip);
-    read_member(g, "joint_point_shear", jp, &JointPoint::shear);
-    read_member(g, "joint_point_normal", jp, &JointPoint::normal);
-    read_member(g, "joint_point_in_contact", jp, &JointPoint::in_contact);
-    read_member(g, "joint_point_touched", jp, &JointPoint::touched);
-    bonds_.load(g);
+    // Five numbers: the overlap, its two owners, where it was.
+    const auto         &o = largest_overlap_;
+    std::vector<double> v;
+    if (!loading)
+      v = {o.a, double(o.owner), double(o.other), o.x, o.y};
+    fdem::transfer(g, loading, "largest_overlap", v);
+    if (loading && v.size() == 5)
+      largest_overlap_ = {v[0], unsigned(v[1]), unsigned(v[2]), v[3], v[4]};
+  }
+
+  void
+  PotentialContactForce::after_load(const std::string &file)
+  {
     if (history.size() != keys.size() ||
         key_begin.size() != (keys.empty() ? key_begin.size() : keys.size() + 1))
-      throw InputError(g.file() + ": bad contact state in the checkpoint");
-    for (const auto &p : jp)
+      throw InputError(file + ": bad contact state in the checkpoint");
+    for (const auto &p : joint_points_)
       if (p.joint >= joints.size())
-        throw InputError(g.file() + ": the checkpoint has joints that the "
-                                    "scene does not have");
-    g.read("dissipated_friction", dissipated_friction);
-    g.read("dissipated_impact", dissipated_impact);
-    g.read("dissipated_joint", dissipated_joint);
-    rigid_damping.load(g.group("rigid_body_damping"));
-    std::vector<double> o;
-    g.read("largest_overlap", o);
-    if (o.size() == 5)
-      largest_overlap_ = {o[0], unsigned(o[1]), unsigned(o[2]), o[3], o[4]};
-    walls_.load(g);
+        throw InputError(file + ": the checkpoint has joints that the "
+                                "scene does not have");
     // Per-triangle arrays and the contact keys follow from the restored
     // search at the next step (the keys come out as saved, with their
     // histories).
@@ -93,7 +77,7 @@ namespace fdem
     for (std::size_t k = 0; k < keys.size(); ++k)
       {
         if (key_begin[k] >= cands.size())
-          throw InputError(g.file() + ": bad contact keys in the checkpoint");
+          throw InputError(file + ": bad contact keys in the checkpoint");
         key_tri[k] = cands[key_begin[k]].first;
       }
     pending.assign(keys.size(), Pending());

@@ -1,4 +1,4 @@
-#include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/discrete/rigid_body_contact_damping.h>
 
 #include <algorithm>
@@ -384,45 +384,39 @@ namespace fdem
 namespace fdem
 {
   void
-  RigidBodyContactDamping::save(const CheckpointGroup &g) const
+  RigidBodyContactDamping::transfer(const CheckpointGroup &g,
+                                    const bool             loading)
   {
-    // The cycles in key order, so that the file does not depend on the
-    // hash table's layout.
-    std::vector<std::uint64_t> keys;
-    for (const auto &[k, c] : cycles)
-      keys.push_back(k);
-    std::sort(keys.begin(), keys.end());
-    std::vector<unsigned long> key_out(keys.begin(), keys.end());
+    // The cycles as columns in key order, so that the file does not depend
+    // on the hash table's layout; rebound, capped and first as bits 0-2.
+    std::vector<unsigned long> keys, last;
     std::vector<double>        approach;
     std::vector<unsigned char> rebound;
-    std::vector<unsigned long> last;
-    for (const auto k : keys)
+    if (!loading)
       {
-        approach.push_back(cycles.at(k).approach);
-        const auto &c = cycles.at(k);
-        rebound.push_back(c.rebound + 2 * c.capped + 4 * c.first);
-        last.push_back(cycles.at(k).last_step);
+        for (const auto &[k, c] : cycles)
+          keys.push_back(k);
+        std::sort(keys.begin(), keys.end());
+        for (const auto k : keys)
+          {
+            const auto &c = cycles.at(k);
+            approach.push_back(c.approach);
+            rebound.push_back(c.rebound + 2 * c.capped + 4 * c.first);
+            last.push_back(c.last_step);
+          }
       }
-    g.write("cycle_last_step", last);
-    g.write("cycle_key", key_out);
-    g.write("cycle_approach", approach);
-    g.write("cycle_rebound", rebound);
-    g.write("dissipated_restitution", dissipated_restitution);
-    g.write("dissipated_dashpot", dissipated_dashpot);
-    g.write("support_work", support_work);
-  }
-
-  void
-  RigidBodyContactDamping::load(const CheckpointGroup &g)
-  {
-    std::vector<unsigned long> keys;
-    std::vector<double>        approach;
-    std::vector<unsigned char> rebound;
-    std::vector<unsigned long> last;
-    g.read("cycle_last_step", last);
-    g.read("cycle_key", keys);
-    g.read("cycle_approach", approach);
-    g.read("cycle_rebound", rebound);
+    fdem::transfer(g, loading, "cycle_last_step", last);
+    fdem::transfer(g, loading, "cycle_key", keys);
+    fdem::transfer(g, loading, "cycle_approach", approach);
+    fdem::transfer(g, loading, "cycle_rebound", rebound);
+    fdem::transfer(g,
+                   loading,
+                   "dissipated_restitution",
+                   dissipated_restitution);
+    fdem::transfer(g, loading, "dissipated_dashpot", dissipated_dashpot);
+    fdem::transfer(g, loading, "support_work", support_work);
+    if (!loading)
+      return;
     if (approach.size() != keys.size() || rebound.size() != keys.size() ||
         last.size() != keys.size())
       throw std::runtime_error(g.file() +
@@ -435,8 +429,5 @@ namespace fdem
                          last[i],
                          (rebound[i] / 2) % 2 != 0,
                          rebound[i] / 4 != 0};
-    g.read("dissipated_restitution", dissipated_restitution);
-    g.read("dissipated_dashpot", dissipated_dashpot);
-    g.read("support_work", support_work);
   }
 } // namespace fdem

@@ -1,3 +1,4 @@
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/base/errors.h>
 #include <fdem/discrete/wall_loads.h>
 
@@ -30,28 +31,16 @@ namespace fdem
   }
 
   void
-  WallLoads::save(const CheckpointGroup &g) const
-  {
-    const auto &w = loads_;
-    write_member(g, "wall_fx", w, &WallLoad::fx);
-    write_member(g, "wall_fy", w, &WallLoad::fy);
-    write_member(g, "wall_impulse_x", w, &WallLoad::impulse_x);
-    write_member(g, "wall_impulse_y", w, &WallLoad::impulse_y);
-    write_member(g, "wall_energy", w, &WallLoad::energy);
-    write_member(g, "wall_peak_force", w, &WallLoad::peak_force);
-  }
-
-  void
-  WallLoads::load(const CheckpointGroup &g)
+  WallLoads::transfer(const CheckpointGroup &g, const bool loading)
   {
     const std::size_t n_walls = loads_.size();
     auto             &w       = loads_;
-    read_member(g, "wall_fx", w, &WallLoad::fx);
-    read_member(g, "wall_fy", w, &WallLoad::fy);
-    read_member(g, "wall_impulse_x", w, &WallLoad::impulse_x);
-    read_member(g, "wall_impulse_y", w, &WallLoad::impulse_y);
-    read_member(g, "wall_energy", w, &WallLoad::energy);
-    read_member(g, "wall_peak_force", w, &WallLoad::peak_force);
+    transfer_member(g, loading, "wall_fx", w, &WallLoad::fx);
+    transfer_member(g, loading, "wall_fy", w, &WallLoad::fy);
+    transfer_member(g, loading, "wall_impulse_x", w, &WallLoad::impulse_x);
+    transfer_member(g, loading, "wall_impulse_y", w, &WallLoad::impulse_y);
+    transfer_member(g, loading, "wall_energy", w, &WallLoad::energy);
+    transfer_member(g, loading, "wall_peak_force", w, &WallLoad::peak_force);
     if (w.size() != n_walls)
       throw InputError(g.file() + ": the checkpoint has the loads of " +
                        std::to_string(w.size()) + " owners, the scene " +

@@ -5,8 +5,9 @@
 // reference, start positions), /output (the run control and the output
 // writers), /constraints and /contributors/<name>. Every part is saved and
 // loaded by one function (transfer_*, RunControl::transfer,
-// RunOutputs::transfer, and the contributors' save/load), so that what a
-// checkpoint holds and what a restart reads are one list.
+// RunOutputs::transfer, KinematicConstraints::transfer and the
+// contributors' ForceContributor::transfer), so that what a checkpoint
+// holds and what a restart reads are one list.
 #include "outputs.h"
 #include "simulation_impl.h"
 
@@ -111,11 +112,11 @@ namespace fdem
       m.control.transfer(g, false, m.in_run);
       m.outputs->transfer(g, false, m.output_directory(), m.in_run, file);
     }
-    m.constraints.save(f.root().group("constraints"));
+    m.constraints.transfer(f.root().group("constraints"), false);
     {
       const auto g = f.root().group("contributors");
-      for (const auto *c : m.integrator.contributors)
-        c->save(g.group(c->name()));
+      for (auto *c : m.integrator.contributors)
+        c->transfer(g.group(c->name()), false);
     }
     f.commit();
   }
@@ -170,14 +171,14 @@ namespace fdem
       m.control.transfer(g, true, false);
       m.outputs->transfer(g, true, m.output_directory(), false, file);
     }
-    m.constraints.load(f.root().group("constraints"));
+    m.constraints.transfer(f.root().group("constraints"), true);
     const auto g = f.root().group("contributors");
     for (auto *c : m.integrator.contributors)
       {
         if (!g.exists(c->name()))
           throw InputError(file + ": the checkpoint has no state of the " +
                            c->name() + " of this scene (set up differently?)");
-        c->load(g.group(c->name()));
+        c->transfer(g.group(c->name()), true);
       }
     for (const auto *v :
          {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &m.x_start, &m.y_start})

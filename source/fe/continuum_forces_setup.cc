@@ -3,7 +3,7 @@
 // checkpoint of the continuum forces.
 #include <deal.II/fe/fe_values.h>
 
-#include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/fe/body.h>
 #include <fdem/fe/continuum_forces.h>
 
@@ -88,14 +88,8 @@ namespace fdem
   }
 
   void
-  ContinuumForces::save(const CheckpointGroup &g) const
+  ContinuumForces::transfer(const CheckpointGroup &g, const bool loading)
   {
-    g.write("viscous_dissipation", viscous_dissipation);
-  }
-
-  void
-  ContinuumForces::load(const CheckpointGroup &g)
-  {
-    g.read("viscous_dissipation", viscous_dissipation);
+    fdem::transfer(g, loading, "viscous_dissipation", viscous_dissipation);
   }
 } // namespace fdem

@@ -118,19 +118,17 @@ namespace fdem
     {
     }
 
-    // Checkpoints (include/fdem/io/checkpoint.h): writes the state that
-    // this effect carries from step to step (damage, contact histories,
-    // dissipated energies) into its own group, and reads it back into a
-    // contributor set up from the same scene, so that the run continues as
-    // if it had not stopped. A restart does not run the initial state
+    // Checkpoints (base/checkpoint_transfer.h): writes the state that this
+    // effect carries from step to step (damage, contact histories,
+    // dissipated energies) into its own group when saving, and reads it
+    // back into a contributor set up from the same scene when loading, so
+    // that the run continues as if it had not stopped. One function for
+    // both ways, so that every name is listed once; saving only reads the
+    // members. A restart does not run the initial state
     // (Simulation::initialize()), so what that leaves here is state too.
     // The default: no state.
     virtual void
-    save(const CheckpointGroup &) const
-    {
-    }
-    virtual void
-    load(const CheckpointGroup &)
+    transfer(const CheckpointGroup &, bool /*loading*/)
     {
     }
   };

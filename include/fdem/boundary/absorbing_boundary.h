@@ -84,11 +84,10 @@ namespace fdem
     void
     add_damping_dissipation(double energy) override;
 
-    // The absorbed energy and the incident wave's work so far.
+    // The absorbed energy, the incident wave's work so far and the static
+    // loads.
     void
-    save(const CheckpointGroup &g) const override;
-    void
-    load(const CheckpointGroup &g) override;
+    transfer(const CheckpointGroup &g, bool loading) override;
 
     // Whether any face was added.
     bool
@@ -98,10 +97,6 @@ namespace fdem
     }
 
   private:
-    // The state of save() and load(), one list for both ways.
-    void
-    transfer(const CheckpointGroup &g, bool loading);
-
     // One entry per node and boundary (a corner node shared by two
     // boundaries has two).
     std::vector<NodalDamping> damping_;

@@ -100,9 +100,7 @@ namespace fdem
     }
     // Checkpoints: the reactions' work.
     void
-    save(const CheckpointGroup &g) const;
-    void
-    load(const CheckpointGroup &g);
+    transfer(const CheckpointGroup &g, bool loading);
 
     struct Entry
     {

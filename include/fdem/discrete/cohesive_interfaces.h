@@ -114,9 +114,7 @@ namespace fdem
     // dissipated energies, cracks; the lists (active, damaged, broken, in
     // their order) and the topology version.
     void
-    save(const CheckpointGroup &g) const override;
-    void
-    load(const CheckpointGroup &g) override;
+    transfer(const CheckpointGroup &g, bool loading) override;
 
     unsigned int
     n_interfaces() const
@@ -203,6 +201,11 @@ namespace fdem
     traction(const NodalState &s, unsigned int i, unsigned int e) const;
 
   private:
+    // The checks of a loaded checkpoint against the scene, and the
+    // buffers that follow from the loaded state.
+    void
+    after_load(const std::string &file);
+
     static constexpr unsigned char intact_state = 0, damaged_state = 1,
                                    broken_state = 2;
 

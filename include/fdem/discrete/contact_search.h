@@ -169,9 +169,7 @@ namespace fdem
     // opened), the candidate list and the positions it was built at, so
     // that a restarted run rebuilds it at the same steps.
     void
-    save(const CheckpointGroup &g) const;
-    void
-    load(const CheckpointGroup &g);
+    transfer(const CheckpointGroup &g, bool loading);
 
   private:
     void

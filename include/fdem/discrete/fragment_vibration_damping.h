@@ -52,9 +52,7 @@ namespace fdem
     void
     energy(const NodalState &, std::vector<EnergyTerm> &terms) const override;
     void
-    save(const CheckpointGroup &g) const override;
-    void
-    load(const CheckpointGroup &g) override;
+    transfer(const CheckpointGroup &g, bool loading) override;
 
   private:
     const FreeFragments              *fragments = nullptr;

@@ -73,11 +73,9 @@ namespace fdem
       return bonds_;
     }
 
-    void
-    save(const CheckpointGroup &g) const;
     // Throws InputError if the normals do not match the bonds.
     void
-    load(const CheckpointGroup &g);
+    transfer(const CheckpointGroup &g, bool loading);
 
   private:
     std::vector<JointBond> bonds_;

@@ -123,9 +123,7 @@ namespace fdem
     // The search (triangles, candidates), the contact keys and histories,
     // the joint points and bonds, the dissipated energies.
     void
-    save(const CheckpointGroup &g) const override;
-    void
-    load(const CheckpointGroup &g) override;
+    transfer(const CheckpointGroup &g, bool loading) override;
 
     // Figures of the last step, for tests and benchmarks.
     unsigned int
@@ -215,6 +213,14 @@ namespace fdem
     joint_displacement(const JointPoint &jp) const;
 
   private:
+    // The largest overlap as five numbers of the checkpoint.
+    void
+    transfer_overlap(const CheckpointGroup &g, bool loading);
+    // The checks of a loaded checkpoint against the scene, and what
+    // follows from the loaded keys.
+    void
+    after_load(const std::string &file);
+
     bool hold_tangential_ = false;
     struct Key
     {

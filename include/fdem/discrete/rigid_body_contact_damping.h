@@ -100,9 +100,7 @@ namespace fdem
     double dissipated_restitution = 0, dissipated_dashpot = 0, support_work = 0;
 
     void
-    save(const CheckpointGroup &g) const;
-    void
-    load(const CheckpointGroup &g);
+    transfer(const CheckpointGroup &g, bool loading);
 
   private:
     // Force and torque of the step on each free fragment, per mechanism

@@ -65,11 +65,9 @@ namespace fdem
     void
     end_step(const NodalState &s, double dt);
 
-    void
-    save(const CheckpointGroup &g) const;
     // Throws InputError if the checkpoint has another number of owners.
     void
-    load(const CheckpointGroup &g);
+    transfer(const CheckpointGroup &g, bool loading);
 
   private:
     std::vector<Add>      adds_;

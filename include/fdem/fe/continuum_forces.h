@@ -43,9 +43,7 @@ namespace fdem
 
     // The viscous dissipation so far.
     void
-    save(const CheckpointGroup &g) const override;
-    void
-    load(const CheckpointGroup &g) override;
+    transfer(const CheckpointGroup &g, bool loading) override;
 
     double
     damping_ratio_at(double omega) const override;
