@@ -1,4 +1,5 @@
 #include <fdem/base/checkpoint.h>
+#include <fdem/base/checkpoint_transfer.h>
 #include <fdem/base/errors.h>
 
 #include <hdf5.h>
@@ -445,36 +446,30 @@ namespace fdem
   }
 
   void
-  write_records(const CheckpointGroup                             &g,
-                const std::vector<std::pair<double, std::string>> &records)
+  transfer_records(const CheckpointGroup                       &g,
+                   const bool                                   loading,
+                   std::vector<std::pair<double, std::string>> &records)
   {
     std::vector<double> times;
     std::string         names;
-    for (const auto &[t, name] : records)
-      {
-        times.push_back(t);
-        names += name + "\n";
-      }
-    g.write("times", times);
-    g.write("names", names);
-  }
-
-  std::vector<std::pair<double, std::string>>
-  read_records(const CheckpointGroup &g)
-  {
-    std::vector<double> times;
-    std::string         names;
-    g.read("times", times);
-    g.read("names", names);
-    std::vector<std::pair<double, std::string>> records;
-    std::istringstream                          in(names);
-    std::string                                 name;
+    if (!loading)
+      for (const auto &[t, name] : records)
+        {
+          times.push_back(t);
+          names += name + "\n";
+        }
+    transfer(g, loading, "times", times);
+    transfer(g, loading, "names", names);
+    if (!loading)
+      return;
+    records.clear();
+    std::istringstream in(names);
+    std::string        name;
     for (const double t : times)
       {
         std::getline(in, name);
         records.emplace_back(t, name);
       }
-    return records;
   }
 
   std::string

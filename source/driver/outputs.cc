@@ -33,19 +33,6 @@ namespace fdem
 
   namespace
   {
-    // The PVD records of a writer in the checkpoint's /output/<name>.
-    void
-    transfer_records(const CheckpointGroup &g,
-                     const bool             loading,
-                     const std::string     &name,
-                     Records               &records)
-    {
-      if (loading)
-        records = read_records(g.group(name));
-      else
-        write_records(g.group(name), records);
-    }
-
     // energy.csv: the energy balance and the contributors' series.
     class EnergyOutput : public OutputAt<OutputWriter::When::series>
     {
@@ -351,7 +338,7 @@ namespace fdem
       transfer(const CheckpointGroup &g, const bool loading) override
       {
         Records records = writer && !loading ? writer->written() : loaded;
-        transfer_records(g, loading, "snapshots", records);
+        transfer_records(g.group("snapshots"), loading, records);
         if (loading)
           loaded = records;
       }
@@ -386,7 +373,7 @@ namespace fdem
       transfer(const CheckpointGroup &g, const bool loading) override
       {
         Records records = writer && !loading ? writer->written() : loaded;
-        transfer_records(g, loading, "cracks", records);
+        transfer_records(g.group("cracks"), loading, records);
         if (loading)
           loaded = records;
       }
@@ -429,7 +416,7 @@ namespace fdem
       transfer(const CheckpointGroup &g, const bool loading) override
       {
         Records r = opened && !loading ? records : loaded;
-        transfer_records(g, loading, "joints", r);
+        transfer_records(g.group("joints"), loading, r);
         if (loading)
           loaded = r;
       }

@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -75,41 +74,6 @@ namespace fdem
     std::string  path, where;
   };
 
-  // One member of a vector of structs as a dataset (bool as unsigned
-  // char, enums as int), and back; reading resizes the vector to the
-  // dataset's length.
-  template <typename S, typename F>
-  void
-  write_member(const CheckpointGroup &g,
-               const std::string     &name,
-               const std::vector<S>  &v,
-               F S::*m)
-  {
-    using T = std::conditional_t<std::is_same_v<F, bool>,
-                                 unsigned char,
-                                 std::conditional_t<std::is_enum_v<F>, int, F>>;
-    std::vector<T> a(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i)
-      a[i] = static_cast<T>(v[i].*m);
-    g.write(name, a);
-  }
-  template <typename S, typename F>
-  void
-  read_member(const CheckpointGroup &g,
-              const std::string     &name,
-              std::vector<S>        &v,
-              F S::*m)
-  {
-    using T = std::conditional_t<std::is_same_v<F, bool>,
-                                 unsigned char,
-                                 std::conditional_t<std::is_enum_v<F>, int, F>>;
-    std::vector<T> a;
-    g.read(name, a);
-    v.resize(a.size());
-    for (std::size_t i = 0; i < v.size(); ++i)
-      v[i].*m = static_cast<F>(a[i]);
-  }
-
   // An HDF5 checkpoint file. Written under path + ".tmp" and renamed onto
   // path by commit(), so a killed run never leaves a truncated checkpoint
   // (a file that is not committed is removed).
@@ -138,13 +102,6 @@ namespace fdem
     bool            writing;
     CheckpointGroup root_;
   };
-
-  // A PVD record list (time, file name) as a group, and back.
-  void
-  write_records(const CheckpointGroup                             &g,
-                const std::vector<std::pair<double, std::string>> &records);
-  std::vector<std::pair<double, std::string>>
-  read_records(const CheckpointGroup &g);
 
   // FNV-1a hash of a file's bytes (hexadecimal), for the mesh check of a
   // restart; throws InputError if the file cannot be read.

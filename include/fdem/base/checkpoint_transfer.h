@@ -135,6 +135,12 @@ namespace fdem
       }
   }
 
+  // A PVD record list (time, file name) as the datasets "times" and
+  // "names" (one per line) of g.
+  void
+  transfer_records(const CheckpointGroup                       &g,
+                   bool                                         loading,
+                   std::vector<std::pair<double, std::string>> &records);
 } // namespace fdem
 
 #endif
