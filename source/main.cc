@@ -137,206 +137,241 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  // What the command line asks for.
+  struct CommandLine
+  {
+    unsigned int threads = 1;
+    std::string  scene, method = "fdem", restart, study, synthetic;
+    fdem::study::StrengthReductionSettings srm;
+    bool print = false, describe = false, overwrite = false;
+  };
+
+  // --srm low,high[,tolerance[,slip limit[,displacement limit]]].
+  void
+  parse_srm(const char *arg, fdem::study::StrengthReductionSettings &srm)
+  {
+    double v[5] = {
+      srm.low, srm.high, srm.tolerance, srm.slip_limit, srm.displacement_limit};
+    std::sscanf(arg, "%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4]);
+    srm.low                = v[0];
+    srm.high               = v[1];
+    srm.tolerance          = v[2];
+    srm.slip_limit         = v[3];
+    srm.displacement_limit = v[4];
+  }
+
+  // Reads the options into cl; -1 to go on, else the exit code (--help, an
+  // unknown option).
+  int
+  parse(const int argc, char **argv, CommandLine &cl)
+  {
+    if (const char *env = std::getenv("FDEM_THREADS"))
+      cl.threads = std::max(1, std::atoi(env));
+    for (int i = 1; i < argc; ++i)
+      {
+        const std::string a    = argv[i];
+        const bool        more = i + 1 < argc;
+        if (a == "--print-parameters")
+          cl.print = true;
+        else if (a == "--describe-parameters")
+          cl.print = cl.describe = true;
+        else if (a == "--overwrite")
+          cl.overwrite = true;
+        else if (a == "--threads" && more)
+          cl.threads = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--method" && more)
+          cl.method = argv[++i];
+        else if (a == "--restart" && more)
+          cl.restart = argv[++i];
+        else if (a == "--study" && more)
+          cl.study = argv[++i];
+        else if (a == "--synthetic-record" && more)
+          cl.synthetic = argv[++i];
+        else if (a == "--srm" && more)
+          parse_srm(argv[++i], cl.srm);
+        else if (a == "--srm-reduce" && more)
+          {
+            // The joints are always reduced; contact and interfaces on
+            // demand.
+            const std::string what = argv[++i];
+            cl.srm.contact    = what.find("contact") != std::string::npos;
+            cl.srm.interfaces = what.find("interfaces") != std::string::npos;
+          }
+        else if (a == "--help" || a == "-h")
+          {
+            usage();
+            return 0;
+          }
+        else if (!a.empty() && a[0] == '-')
+          {
+            std::cerr << "fdem: unknown option '" << a << "'\n";
+            usage();
+            return 1;
+          }
+        else
+          cl.scene = a;
+      }
+    return -1;
+  }
+
+  // --restart: the scene of the checkpoint (or the one given), continued
+  // in the checkpoint's folder, whose lock is held for the run.
+  int
+  run_restart(const CommandLine &cl)
+  {
+    auto prm = cl.scene.empty() ? fdem::checkpoint_parameters(cl.restart) :
+                                  fdem::Parameters::from_file(cl.scene);
+    const auto dir =
+      std::filesystem::absolute(cl.restart).lexically_normal().parent_path();
+    prm.scene.output_directory = dir.parent_path().string();
+    prm.scene.name             = dir.filename().string();
+    const fdem::OutputFolder folder(dir.string());
+    if (prm.checkpoint.on_signal)
+      fdem::install_stop_handlers();
+    fdem::Simulation sim(prm);
+    sim.load_checkpoint(cl.restart);
+    std::cout << "fdem: scene '" << prm.scene.name << "' restarted from "
+              << cl.restart << " at t = " << sim.state().time << " s (step "
+              << sim.state().step << "), end time " << prm.time.end_time
+              << " s\n";
+    return finish(sim, prm);
+  }
+
+  // --method lem|pseudo-static|newmark on the scene's planar slide.
+  int
+  run_classical(const fdem::Parameters &prm, const CommandLine &cl)
+  {
+    const fdem::ClassicalMethods classical(prm);
+    // The block of the mesh must be the block the methods assume.
+    if (const auto *b = prm.find_body(prm.classical.block))
+      {
+        fdem::Simulation   mesh(prm);
+        const unsigned int i    = mesh.body_index(b->name);
+        const double       area = mesh.body_mass(i) / b->material.density;
+        const double       expected =
+          fdem::analysis::planar_block(classical.geometry()).area;
+        std::cout << "fdem: block '" << b->name << "' of the mesh: " << area
+                  << " m^2, limit-equilibrium block " << expected << " m^2\n";
+        if (std::abs(area - expected) > 0.01 * expected)
+          throw fdem::InputError(
+            cl.scene + ": the mesh's block area differs from the "
+                       "'Classical methods' geometry by more than 1 %");
+      }
+    classical.run(cl.method, std::cout);
+    return 0;
+  }
+
+  // The scene from its initial state. The folder is locked before any
+  // work; the files of an earlier run are kept unless asked otherwise, and
+  // then removed, so that nothing of that run (a checkpoint, later
+  // snapshots) mixes with this one.
+  int
+  run_scene(fdem::Parameters prm, const CommandLine &cl)
+  {
+    prm.output.overwrite  = prm.output.overwrite || cl.overwrite;
+    const std::string dir = prm.scene.output_directory + "/" + prm.scene.name;
+    fdem::OutputFolder folder(dir);
+    if (folder.holds_output())
+      {
+        if (!prm.output.overwrite)
+          throw fdem::InputError(dir +
+                                 "/ holds the output of an earlier run: "
+                                 "move it away, or run with --overwrite (or "
+                                 "set 'Output/Overwrite = true' in " +
+                                 cl.scene + ")");
+        folder.remove_earlier_output();
+      }
+    if (prm.checkpoint.on_signal)
+      fdem::install_stop_handlers();
+    fdem::Simulation sim(prm);
+    sim.initialize();
+    std::cout << "fdem: scene '" << prm.scene.name << "': " << sim.n_bodies()
+              << " bodies, " << sim.n_cells() << " cells, "
+              << sim.state().n_nodes() << " nodes, " << sim.n_interfaces()
+              << " cohesive interfaces\n"
+              << "fdem: time step " << sim.time_step() << " s (stable limit "
+              << sim.stable_time_step() << " s), end time "
+              << prm.time.end_time << " s\n";
+    return finish(sim, prm);
+  }
+
+  // A scene, its restart or a method of it, with the failures turned into
+  // the exit codes of doc/robustness.md.
+  int
+  run_guarded(const CommandLine &cl)
+  {
+    try
+      {
+        if (!cl.restart.empty())
+          return run_restart(cl);
+        const auto prm = fdem::Parameters::from_file(cl.scene);
+        if (cl.method == "strength-reduction")
+          {
+            fdem::study::strength_reduction(prm, cl.srm, std::cout);
+            return 0;
+          }
+        if (cl.method != "fdem")
+          return run_classical(prm, cl);
+        return run_scene(prm, cl);
+      }
+    catch (const fdem::RunError &e)
+      {
+        std::cerr << "fdem: run stopped: " << e.what() << "\n"
+                  << "fdem: the output written before this point is kept\n";
+        return 3;
+      }
+    catch (const fdem::InputError &e)
+      {
+        std::cerr << "fdem: error: " << e.what() << "\n";
+        return 1;
+      }
+    catch (const fdem::WriteError &e)
+      {
+        std::cerr << "fdem: run stopped: " << e.what() << "\n"
+                  << "fdem: the files written before this point are kept "
+                     "(CSV series up to their last complete row)\n";
+        return 5;
+      }
+    catch (const fdem::Interrupted &e)
+      {
+        std::cerr << "fdem: stopped by " << e.what()
+                  << ", before the run started: there is no checkpoint to "
+                     "continue from; run the scene again\n";
+        return 6;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "fdem: failed: " << e.what() << "\n";
+        return 2;
+      }
+  }
+} // namespace
+
 int
 main(int argc, char **argv)
 {
-  unsigned int threads = 1;
-  if (const char *env = std::getenv("FDEM_THREADS"))
-    threads = std::max(1, std::atoi(env));
-  std::string scene, method = "fdem", restart, study, synthetic;
-  fdem::study::StrengthReductionSettings srm;
-  bool print = false, describe = false, overwrite = false;
-  for (int i = 1; i < argc; ++i)
-    {
-      const std::string a = argv[i];
-      if (a == "--print-parameters")
-        print = true;
-      else if (a == "--describe-parameters")
-        print = describe = true;
-      else if (a == "--overwrite")
-        overwrite = true;
-      else if (a == "--threads" && i + 1 < argc)
-        threads = std::max(1, std::atoi(argv[++i]));
-      else if (a == "--method" && i + 1 < argc)
-        method = argv[++i];
-      else if (a == "--restart" && i + 1 < argc)
-        restart = argv[++i];
-      else if (a == "--study" && i + 1 < argc)
-        study = argv[++i];
-      else if (a == "--synthetic-record" && i + 1 < argc)
-        synthetic = argv[++i];
-      else if (a == "--srm" && i + 1 < argc)
-        {
-          // low,high[,tolerance[,slip limit]] of the strength reduction.
-          double v[5] = {srm.low,
-                         srm.high,
-                         srm.tolerance,
-                         srm.slip_limit,
-                         srm.displacement_limit};
-          std::sscanf(argv[++i],
-                      "%lf,%lf,%lf,%lf,%lf",
-                      &v[0],
-                      &v[1],
-                      &v[2],
-                      &v[3],
-                      &v[4]);
-          srm.low                = v[0];
-          srm.high               = v[1];
-          srm.tolerance          = v[2];
-          srm.slip_limit         = v[3];
-          srm.displacement_limit = v[4];
-        }
-      else if (a == "--srm-reduce" && i + 1 < argc)
-        {
-          // The joints are always reduced; contact and interfaces on demand.
-          const std::string what = argv[++i];
-          srm.contact            = what.find("contact") != std::string::npos;
-          srm.interfaces = what.find("interfaces") != std::string::npos;
-        }
-      else if (a == "--help" || a == "-h")
-        {
-          usage();
-          return 0;
-        }
-      else if (!a.empty() && a[0] == '-')
-        {
-          std::cerr << "fdem: unknown option '" << a << "'\n";
-          usage();
-          return 1;
-        }
-      else
-        scene = a;
-    }
+  CommandLine cl;
+  if (const int code = parse(argc, argv, cl); code >= 0)
+    return code;
   // A file size limit (ulimit -f) makes a write fail with EFBIG, which
   // the writers report, instead of killing the process mid-row.
   std::signal(SIGXFSZ, SIG_IGN);
-  fdem::Session session(argc, argv, threads);
-  if (print)
+  fdem::Session session(argc, argv, cl.threads);
+  if (cl.print)
     {
-      fdem::Parameters::print_all(std::cout, describe);
+      fdem::Parameters::print_all(std::cout, cl.describe);
       return 0;
     }
-  if (!study.empty())
-    return fdem::study::run_study(study, std::cout);
-  if (!synthetic.empty())
-    return fdem::study::run_synthetic_record(synthetic, std::cout);
-  if (scene.empty() && restart.empty())
+  if (!cl.study.empty())
+    return fdem::study::run_study(cl.study, std::cout);
+  if (!cl.synthetic.empty())
+    return fdem::study::run_synthetic_record(cl.synthetic, std::cout);
+  if (cl.scene.empty() && cl.restart.empty())
     {
       usage();
       return 1;
     }
-  // The output folder's lock, held until the process ends.
-  std::unique_ptr<fdem::OutputFolder> folder;
-  try
-    {
-      if (!restart.empty())
-        {
-          // The scene of the checkpoint (or the one given), continued in
-          // the checkpoint's folder.
-          auto prm = scene.empty() ? fdem::checkpoint_parameters(restart) :
-                                     fdem::Parameters::from_file(scene);
-          const auto dir =
-            std::filesystem::absolute(restart).lexically_normal().parent_path();
-          prm.scene.output_directory = dir.parent_path().string();
-          prm.scene.name             = dir.filename().string();
-          folder = std::make_unique<fdem::OutputFolder>(dir.string());
-          if (prm.checkpoint.on_signal)
-            fdem::install_stop_handlers();
-          fdem::Simulation sim(prm);
-          sim.load_checkpoint(restart);
-          std::cout << "fdem: scene '" << prm.scene.name << "' restarted from "
-                    << restart << " at t = " << sim.state().time << " s (step "
-                    << sim.state().step << "), end time " << prm.time.end_time
-                    << " s\n";
-          return finish(sim, prm);
-        }
-      auto prm = fdem::Parameters::from_file(scene);
-      if (method == "strength-reduction")
-        {
-          fdem::study::strength_reduction(prm, srm, std::cout);
-          return 0;
-        }
-      if (method != "fdem")
-        {
-          const fdem::ClassicalMethods classical(prm);
-          // The block of the mesh must be the block the methods assume.
-          if (const auto *b = prm.find_body(prm.classical.block))
-            {
-              fdem::Simulation   mesh(prm);
-              const unsigned int i    = mesh.body_index(b->name);
-              const double       area = mesh.body_mass(i) / b->material.density;
-              const double       expected =
-                fdem::analysis::planar_block(classical.geometry()).area;
-              std::cout << "fdem: block '" << b->name
-                        << "' of the mesh: " << area
-                        << " m^2, limit-equilibrium block " << expected
-                        << " m^2\n";
-              if (std::abs(area - expected) > 0.01 * expected)
-                throw fdem::InputError(
-                  scene + ": the mesh's block area differs from the "
-                          "'Classical methods' geometry by more than 1 %");
-            }
-          classical.run(method, std::cout);
-          return 0;
-        }
-      prm.output.overwrite = prm.output.overwrite || overwrite;
-      // The folder is locked before any work; the files of an earlier run
-      // are kept unless asked otherwise, and then removed, so that nothing
-      // of that run (a checkpoint, later snapshots) mixes with this one.
-      const std::string dir = prm.scene.output_directory + "/" + prm.scene.name;
-      folder                = std::make_unique<fdem::OutputFolder>(dir);
-      if (folder->holds_output())
-        {
-          if (!prm.output.overwrite)
-            throw fdem::InputError(dir +
-                                   "/ holds the output of an earlier run: "
-                                   "move it away, or run with --overwrite (or "
-                                   "set 'Output/Overwrite = true' in " +
-                                   scene + ")");
-          folder->remove_earlier_output();
-        }
-      if (prm.checkpoint.on_signal)
-        fdem::install_stop_handlers();
-      fdem::Simulation sim(prm);
-      sim.initialize();
-      std::cout << "fdem: scene '" << prm.scene.name << "': " << sim.n_bodies()
-                << " bodies, " << sim.n_cells() << " cells, "
-                << sim.state().n_nodes() << " nodes, " << sim.n_interfaces()
-                << " cohesive interfaces\n"
-                << "fdem: time step " << sim.time_step() << " s (stable limit "
-                << sim.stable_time_step() << " s), end time "
-                << prm.time.end_time << " s\n";
-      return finish(sim, prm);
-    }
-  catch (const fdem::RunError &e)
-    {
-      std::cerr << "fdem: run stopped: " << e.what() << "\n"
-                << "fdem: the output written before this point is kept\n";
-      return 3;
-    }
-  catch (const fdem::InputError &e)
-    {
-      std::cerr << "fdem: error: " << e.what() << "\n";
-      return 1;
-    }
-  catch (const fdem::WriteError &e)
-    {
-      std::cerr << "fdem: run stopped: " << e.what() << "\n"
-                << "fdem: the files written before this point are kept "
-                   "(CSV series up to their last complete row)\n";
-      return 5;
-    }
-  catch (const fdem::Interrupted &e)
-    {
-      std::cerr << "fdem: stopped by " << e.what()
-                << ", before the run started: there is no checkpoint to "
-                   "continue from; run the scene again\n";
-      return 6;
-    }
-  catch (const std::exception &e)
-    {
-      std::cerr << "fdem: failed: " << e.what() << "\n";
-      return 2;
-    }
-  return 0;
+  return run_guarded(cl);
 }
