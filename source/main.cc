@@ -196,7 +196,7 @@ namespace
             // The joints are always reduced; contact and interfaces on
             // demand.
             const std::string what = argv[++i];
-            cl.srm.contact    = what.find("contact") != std::string::npos;
+            cl.srm.contact         = what.find("contact") != std::string::npos;
             cl.srm.interfaces = what.find("interfaces") != std::string::npos;
           }
         else if (a == "--help" || a == "-h")
@@ -270,8 +270,8 @@ namespace
   int
   run_scene(fdem::Parameters prm, const CommandLine &cl)
   {
-    prm.output.overwrite  = prm.output.overwrite || cl.overwrite;
-    const std::string dir = prm.scene.output_directory + "/" + prm.scene.name;
+    prm.output.overwrite   = prm.output.overwrite || cl.overwrite;
+    const std::string  dir = prm.scene.output_directory + "/" + prm.scene.name;
     fdem::OutputFolder folder(dir);
     if (folder.holds_output())
       {
@@ -292,8 +292,8 @@ namespace
               << sim.state().n_nodes() << " nodes, " << sim.n_interfaces()
               << " cohesive interfaces\n"
               << "fdem: time step " << sim.time_step() << " s (stable limit "
-              << sim.stable_time_step() << " s), end time "
-              << prm.time.end_time << " s\n";
+              << sim.stable_time_step() << " s), end time " << prm.time.end_time
+              << " s\n";
     return finish(sim, prm);
   }
 

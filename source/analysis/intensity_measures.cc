@@ -93,31 +93,32 @@ namespace fdem::analysis
     Dp = (1 - e * (r * s + c)) / (k * dt);
   }
 
-  namespace
+  PeakResponse
+  peak_response(const std::vector<double> &ag,
+                const double               dt,
+                const double               period,
+                const double               zeta)
   {
-    // Peak |u| of the oscillator under the uniformly sampled record.
-    double
-    peak_displacement(const std::vector<double> &ag,
-                      const double               dt,
-                      const double               period,
-                      const double               zeta)
-    {
-      const OscillatorStep step(period, zeta, dt);
-      double               u = 0, ud = 0, peak = 0;
-      // The record, then zeros for one period of free vibration.
-      const std::size_t n_free =
-        static_cast<std::size_t>(std::ceil(period / dt)) + 1;
-      const std::size_t n = ag.size() + n_free;
-      for (std::size_t i = 0; i + 1 < n; ++i)
-        {
-          const double a0 = i < ag.size() ? ag[i] : 0.;
-          const double a1 = i + 1 < ag.size() ? ag[i + 1] : 0.;
-          step.advance(u, ud, a0, a1);
-          peak = std::max(peak, std::abs(u));
-        }
-      return peak;
-    }
-  } // namespace
+    const OscillatorStep step(period, zeta, dt);
+    double               u = 0, ud = 0;
+    PeakResponse         peak;
+    // The record, then zeros for one period of free vibration.
+    const std::size_t n_free =
+      static_cast<std::size_t>(std::ceil(period / dt)) + 1;
+    const std::size_t n = ag.size() + n_free;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      {
+        const double a0 = i < ag.size() ? ag[i] : 0.;
+        const double a1 = i + 1 < ag.size() ? ag[i + 1] : 0.;
+        step.advance(u, ud, a0, a1);
+        if (std::abs(u) > std::abs(peak.u))
+          {
+            peak.u     = u;
+            peak.index = i + 1;
+          }
+      }
+    return peak;
+  }
 
   SpectralOrdinate
   spectral_ordinate(const TimeHistory &record,
@@ -131,12 +132,10 @@ namespace fdem::analysis
     SpectralOrdinate  o;
     o.period       = period;
     const double w = 2 * M_PI / period;
-    o.sd           = peak_displacement(a.sample_values(),
-                             a.sample_dt(),
-                             period,
-                             damping_ratio);
-    o.psv          = w * o.sd;
-    o.psa          = w * w * o.sd;
+    o.sd           = std::abs(
+      peak_response(a.sample_values(), a.sample_dt(), period, damping_ratio).u);
+    o.psv = w * o.sd;
+    o.psa = w * w * o.sd;
     return o;
   }
 

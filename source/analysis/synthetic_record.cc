@@ -94,31 +94,14 @@ namespace fdem::analysis
     };
 
     Peak
-    peak_response(const std::vector<double> &a,
-                  const double               dt,
-                  const double               period,
-                  const double               zeta)
+    peak_acceleration(const std::vector<double> &a,
+                      const double               dt,
+                      const double               period,
+                      const double               zeta)
     {
-      const OscillatorStep step(period, zeta, dt);
-      const std::size_t    n =
-        a.size() + static_cast<std::size_t>(std::ceil(period / dt)) + 1;
-      double u = 0, ud = 0;
-      Peak   peak;
-      for (std::size_t i = 0; i + 1 < n; ++i)
-        {
-          step.advance(u,
-                       ud,
-                       i < a.size() ? a[i] : 0.,
-                       i + 1 < a.size() ? a[i + 1] : 0.);
-          if (std::abs(u) > std::abs(peak.value))
-            {
-              peak.value = u;
-              peak.index = i + 1;
-            }
-        }
+      const auto   p = peak_response(a, dt, period, zeta);
       const double w = 2 * M_PI / period;
-      peak.value *= w * w;
-      return peak;
+      return {w * w * p.u, p.index};
     }
 
     // Linear interpolation of y(x) in ln x, constant beyond the ends.
@@ -221,7 +204,7 @@ namespace fdem::analysis
     {
       std::vector<Peak> peaks;
       for (const double T : band.periods)
-        peaks.push_back(peak_response(a, band.dt, T, band.zeta));
+        peaks.push_back(peak_acceleration(a, band.dt, T, band.zeta));
       return peaks;
     }
 

@@ -92,8 +92,9 @@ namespace fdem
             m.outputs->write(m, When::series);
             rc.csv_written(s.time,
                            m.outputs->moving_kinetic(),
-                           m.prm.time.stop_joint_slip > 0 ? largest_joint_slip() :
-                                                            0.);
+                           m.prm.time.stop_joint_slip > 0 ?
+                             largest_joint_slip() :
+                             0.);
           }
         if (vtu_due || (rc.settled() && m.prm.output.write_vtu))
           {

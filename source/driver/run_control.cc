@@ -63,7 +63,7 @@ namespace fdem
                           const double joint_slip)
   {
     const auto &tp = prm->time;
-    slipped_ = tp.stop_joint_slip > 0 && joint_slip > tp.stop_joint_slip;
+    slipped_       = tp.stop_joint_slip > 0 && joint_slip > tp.stop_joint_slip;
     // The run-out is over once the motion has died down.
     peak_kinetic = std::max(peak_kinetic, moving_kinetic);
     settled_     = tp.stop_kinetic_fraction > 0 && time >= tp.earliest_stop &&

@@ -91,8 +91,7 @@ namespace fdem
     double                   slip   = 0;
     for (const auto &[what, value] : joint_values())
       if (what.size() > suffix.size() &&
-          what.compare(what.size() - suffix.size(), suffix.size(), suffix) ==
-            0)
+          what.compare(what.size() - suffix.size(), suffix.size(), suffix) == 0)
         slip = std::max(slip, value);
     return slip;
   }

@@ -135,12 +135,10 @@ namespace fdem::study
     base         = Parameters::from_file(base_file);
     path_entries = absolute_path_entries(base);
     for (const auto *probe : {&prm.crest_probe, &prm.site_probe})
-      if (!probe->empty() &&
-          std::find(base.probes.names.begin(),
-                    base.probes.names.end(),
-                    *probe) == base.probes.names.end())
-        throw InputError(file + ": the probe '" + *probe +
-                         "' of 'Study/" +
+      if (!probe->empty() && std::find(base.probes.names.begin(),
+                                       base.probes.names.end(),
+                                       *probe) == base.probes.names.end())
+        throw InputError(file + ": the probe '" + *probe + "' of 'Study/" +
                          (probe == &prm.crest_probe ? "Crest" : "Site") +
                          " probe' is not one of the base scene's "
                          "'Probes/Names'");

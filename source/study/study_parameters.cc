@@ -249,15 +249,7 @@ namespace fdem::study
         }
       catch (const std::exception &e)
         {
-          std::string msg  = e.what();
-          const auto  info = msg.find("Additional information:");
-          if (info != std::string::npos)
-            msg = msg.substr(info + 23);
-          const auto stack = msg.find("Stacktrace");
-          if (stack != std::string::npos)
-            msg = msg.substr(0, stack);
-          msg.erase(std::remove(msg.begin(), msg.end(), '\n'), msg.end());
-          throw InputError(file + ": " + trim(msg));
+          throw InputError(file + ": " + parse_message(e));
         }
     }
 

@@ -191,10 +191,10 @@ namespace fdem::study
       if (p.contact.joints.empty() || !p.find_body(p.classical.block))
         return;
       const ClassicalMethods cm(p);
-      const auto             block = analysis::sliding_block(cm.geometry(),
+      const auto             block  = analysis::sliding_block(cm.geometry(),
                                                  cm.friction(),
                                                  cm.joint().cohesion);
-      const auto failed = [&](const analysis::NewmarkResult &res) {
+      const auto             failed = [&](const analysis::NewmarkResult &res) {
         return res.failed ||
                (prm.failure_slip > 0 && res.final_slip > prm.failure_slip);
       };
@@ -327,19 +327,19 @@ namespace fdem::study
       row += ",,,,,,,";
     for (const auto &v : m.sweep_values)
       row += "," + quoted(v);
-    row += "," + std::to_string(m.realization) + "," + r.status + "," +
-           num(r.max_joint_slip) + "," + (r.failed ? "1" : "0") + "," +
-           (r.failure_time >= 0 ? num(r.failure_time) : "") + "," +
-           num(r.runout_max) + "," + num(r.runout_fraction) + "," +
-           num(r.wall_energy) + "," + num(r.wall_peak_force) + "," +
-           num(r.peak_crest_acceleration) + "," + std::to_string(r.fragments) +
-           "," + (r.newmark_slip >= 0 ? num(r.newmark_slip) : "") + "," +
-           (r.newmark_slip >= 0 ? (r.newmark_failed ? "1" : "0") : "") + "," +
-           (r.newmark_site_slip >= 0 ? num(r.newmark_site_slip) : "") + "," +
-           (r.newmark_site_slip >= 0 ? (r.newmark_site_failed ? "1" : "0") :
-                                       "") +
-           "," + std::to_string(r.steps) + "," + num(r.end_time) + "," +
-           num(r.wall_seconds) + "," + quoted(r.message);
+    row +=
+      "," + std::to_string(m.realization) + "," + r.status + "," +
+      num(r.max_joint_slip) + "," + (r.failed ? "1" : "0") + "," +
+      (r.failure_time >= 0 ? num(r.failure_time) : "") + "," +
+      num(r.runout_max) + "," + num(r.runout_fraction) + "," +
+      num(r.wall_energy) + "," + num(r.wall_peak_force) + "," +
+      num(r.peak_crest_acceleration) + "," + std::to_string(r.fragments) + "," +
+      (r.newmark_slip >= 0 ? num(r.newmark_slip) : "") + "," +
+      (r.newmark_slip >= 0 ? (r.newmark_failed ? "1" : "0") : "") + "," +
+      (r.newmark_site_slip >= 0 ? num(r.newmark_site_slip) : "") + "," +
+      (r.newmark_site_slip >= 0 ? (r.newmark_site_failed ? "1" : "0") : "") +
+      "," + std::to_string(r.steps) + "," + num(r.end_time) + "," +
+      num(r.wall_seconds) + "," + quoted(r.message);
     return row;
   }
 

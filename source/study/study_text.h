@@ -5,6 +5,7 @@
 #define fdem_study_study_text_h
 
 #include <cstdio>
+#include <exception>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +32,25 @@ namespace fdem::study
       if (!trim(item).empty())
         out.push_back(trim(item));
     return out;
+  }
+
+  // The user's part of a deal.II ParameterHandler exception: the text
+  // after "Additional information:", without the stack trace, on one line.
+  inline std::string
+  parse_message(const std::exception &e)
+  {
+    std::string msg  = e.what();
+    const auto  info = msg.find("Additional information:");
+    if (info != std::string::npos)
+      msg = msg.substr(info + 23);
+    const auto stack = msg.find("Stacktrace");
+    if (stack != std::string::npos)
+      msg = msg.substr(0, stack);
+    std::string line;
+    for (const char c : msg)
+      if (c != '\n')
+        line += c;
+    return trim(line);
   }
 
   // A number as text that reads back to the same double.

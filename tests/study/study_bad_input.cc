@@ -1,10 +1,11 @@
 // Bad input to a study, run serially: a missing record, a sweep over an
-// entry that does not exist and a site probe the scene does not have stop the study before any run with a message
-// that names them; a member that blows up (a base velocity that divides by
-// zero after 0.05 s, which inverts an element) is reported in its row while the
-// other member runs to the end; a second run of the study skips both finished
-// members; a signal during a member's relaxation stops the study with exit
-// code 4 and leaves the members without a result, so that a rerun runs them.
+// entry that does not exist and a site probe the scene does not have stop the
+// study before any run with a message that names them; a member that blows up
+// (a base velocity that divides by zero after 0.05 s, which inverts an element)
+// is reported in its row while the other member runs to the end; a second run
+// of the study skips both finished members; a signal during a member's
+// relaxation stops the study with exit code 4 and leaves the members without a
+// result, so that a rerun runs them.
 
 #include <fdem/base/checkpoint.h>
 #include <fdem/driver/simulation.h>
@@ -90,7 +91,8 @@ main(int argc, char **argv)
                    contains(m_entry, "Peak friction angel"));
 
   fdem_test::write_text("no_probe.prm",
-                        study("no_probe", "  set Site probe = no_such_probe\n"));
+                        study("no_probe",
+                              "  set Site probe = no_such_probe\n"));
   const auto m_probe = error_of("no_probe.prm");
   std::cout << "site probe not in the scene: " << m_probe << "\n";
   log.check_true("names the probe and the entry",

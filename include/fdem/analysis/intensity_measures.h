@@ -84,6 +84,22 @@ namespace fdem::analysis
     double A, B, C, D, Ap, Bp, Cp, Dp;
   };
 
+  // The peak of the relative displacement u of the oscillator from rest
+  // under the uniformly sampled record a (dt apart), followed one period
+  // past the record in free vibration: its signed value and the sample
+  // index at which it occurs. What spectral_ordinate() takes |u| of and
+  // the spectral matching of synthetic records corrects.
+  struct PeakResponse
+  {
+    double      u     = 0.;
+    std::size_t index = 0;
+  };
+  PeakResponse
+  peak_response(const std::vector<double> &a,
+                const double               dt,
+                const double               period,
+                const double               damping_ratio);
+
   // The spectrum at each of the periods.
   std::vector<SpectralOrdinate>
   response_spectrum(const TimeHistory         &acceleration,

@@ -47,11 +47,11 @@ namespace fdem::study
 
   struct StrengthReductionTrial
   {
-    double      factor = 0.;
-    bool        failed = false;
-    double      slip   = 0.; // largest joint slip at the end [m]
+    double      factor       = 0.;
+    bool        failed       = false;
+    double      slip         = 0.; // largest joint slip at the end [m]
     double      displacement = 0.; // largest nodal displacement at the end [m]
-    std::string note;        // the blow-up message, if any
+    std::string note;              // the blow-up message, if any
   };
 
   struct StrengthReductionResult
