@@ -8,7 +8,8 @@
 //   fdem_bench [STEPS [SCENE...]]  STEPS per window at 20,000 triangles
 //                                  (the same triangle-steps for larger
 //                                  ones); SCENE: elastic, fracturable,
-//                                  cracked, rubble, planar_slide, rockfall
+//                                  cracked, rubble, stack, planar_slide,
+//                                  rockfall
 //   fdem_bench --scene SCENE N TRIANGLE_STEPS   one row, in this process
 //   fdem_bench --fork-join      the cost of one parallel loop (1, 2 threads)
 //   FDEM_BENCH_THREADS=N: every window with N threads, each printed
@@ -82,6 +83,9 @@ namespace
   //                          interfaces and the crack faces in contact;
   //   rubble                 n x n square blocks of 32 triangles piled under
   //                          gravity in a rigid box (after 0.3 s of fall);
+  //   stack                  an intact fracturable block of 2 n^2 triangles
+  //                          (20 x 10 m at n = 90) on a rigid floor, just
+  //                          after it hit the floor at 1 m/s;
   //   planar_slide, rockfall the paper's scenes from prm/, mesh sizes scaled
   //                          by n / 100, without their initial relaxation
   //                          (the time step does not depend on it).
@@ -118,6 +122,32 @@ namespace
                "subsection Boundary bottom\n set Type = fixed\nend\n";
         if (kind == "cracked_cohesive")
           prm += "subsection Contact\n set Enabled = false\nend\n";
+      }
+    else if (kind == "stack")
+      {
+        // Issue 18's stand-in for Y2D's own benchmark: an intact
+        // fracturable body of 2 n x n cells (n = 90: 20 x 10 m, 32,400
+        // triangles, every interior edge a cohesive interface) that has
+        // just hit a rigid floor at 1 m/s.
+        const double L = 20. * n / 90, H = 10. * n / 90;
+        std::ofstream("bench_stack.geo") << rectangle(L, H, 2 * n, n);
+        char floor[128];
+        std::snprintf(floor,
+                      sizeof(floor),
+                      "%g, -0.001; %g, -0.001",
+                      -0.05 * L,
+                      1.05 * L);
+        prm = "subsection Scene\n set Mesh file = " + here +
+              "bench_stack.geo\n set Gravity = 0, -9.81\nend\n"
+              "subsection Bodies\n set Names = rock\nend\n"
+              "subsection Body rock\n set Kind = fracturable\n"
+              " set Young modulus = 1e10\n set Initial velocity = 0, -1\n"
+              " subsection Fracture\n  set Model = munjiza\n"
+              "  set Tensile strength = 5e6\n  set Cohesion = 10e6\n"
+              "  set Mode I fracture energy = 100\n end\nend\n"
+              "subsection Rigid walls\n set Names = floor\nend\n"
+              "subsection Rigid wall floor\n set Points = " +
+              std::string(floor) + "\nend\n";
       }
     else if (kind == "rubble")
       prm = fdem_test::rubble_scene(n, here + "bench_rubble.geo");
@@ -169,6 +199,8 @@ namespace
       }
     if (kind == "rubble")
       sim->advance(std::lround(0.3 / sim->time_step()));
+    if (kind == "stack")
+      sim->advance(std::lround(2e-3 / sim->time_step()));
     return sim;
   }
 
@@ -375,7 +407,8 @@ main(int argc, char **argv)
     std::vector<unsigned int> sizes;
   };
   // Sizes: blocks 2 n^2 triangles (20,000, 80,000, 200,000); rubble n^2
-  // blocks of 32 triangles (20,000 and 80,000); the paper scenes at their
+  // blocks of 32 triangles (20,000 and 80,000); the stack 32,400
+  // triangles (20 x 10 m); the paper scenes at their
   // own mesh and at a half and a quarter of its element sizes.
   const std::vector<Scene> scenes = {
     {"elastic block (CG P1 triangles)", "elastic", {100, 200, 316}},
@@ -392,6 +425,9 @@ main(int argc, char **argv)
     {"rubble pile (blocks of 32 triangles, contact, friction)",
      "rubble",
      {25, 50}},
+    {"stack: intact fracturable block on a rigid floor (Y2D's kind of scene)",
+     "stack",
+     {90}},
     {"planar slide (prm/planar_slide.prm)", "planar_slide", {100, 50, 25}},
     {"rock fall (prm/rockfall.prm)", "rockfall", {100, 50, 25}}};
   std::vector<Row> rows;

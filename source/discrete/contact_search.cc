@@ -24,7 +24,11 @@ namespace fdem
             moved                 = dx * dx + dy * dy > limit;
           }
         if (!moved)
-          return false;
+          {
+            bool changed = false;
+            if (insert_changes(s, changed))
+              return changed;
+          }
       }
     rebuild(s);
     return true;
@@ -37,15 +41,17 @@ namespace fdem
     void
     watched_nodes(const std::vector<ContactSearch::Triangle> &triangles,
                   const unsigned int                          n_nodes,
-                  std::vector<unsigned int>                  &moving)
+                  std::vector<unsigned int>                  &moving,
+                  std::vector<unsigned int>                  &watch_slot)
     {
-      std::vector<bool> seen(n_nodes, false);
+      const unsigned int none = std::numeric_limits<unsigned int>::max();
+      watch_slot.assign(n_nodes, none);
       moving.clear();
       for (const auto &t : triangles)
         for (const unsigned int p : t.point)
-          if (p < n_nodes && !seen[p])
+          if (p < n_nodes && watch_slot[p] == none)
             {
-              seen[p] = true;
+              watch_slot[p] = moving.size();
               moving.push_back(p);
             }
     }
@@ -220,7 +226,7 @@ namespace fdem
     candidates_.clear();
 
     // Nodes whose motion is watched.
-    watched_nodes(triangles_, n_nodes, moving);
+    watched_nodes(triangles_, n_nodes, moving, watch_slot);
     x_built.resize(moving.size());
     y_built.resize(moving.size());
     for (std::size_t k = 0; k < moving.size(); ++k)
@@ -228,12 +234,17 @@ namespace fdem
         x_built[k] = s.x[moving[k]];
         y_built[k] = s.y[moving[k]];
       }
+    n_binned   = nt;
+    bins_valid = false;
+    listed_group.resize(nt);
+    for (std::size_t i = 0; i < nt; ++i)
+      listed_group[i] = triangles_[i].group;
+    box.resize(4 * nt);
     if (nt < 2)
       return;
 
     // Boxes grown by half the buffer.
     const double m = 0.5 * buffer;
-    box.resize(4 * nt);
     const Extent e    = grow_boxes(*this, s, m, box);
     const double xmin = e.xmin, xmax = e.xmax, ymin = e.ymin, ymax = e.ymax,
                  D = e.D;
@@ -248,6 +259,13 @@ namespace fdem
     next.assign(nt, none);
     const std::vector<unsigned int> cell_of =
       bin_boxes(box, xmin, ymin, h, nx, ny, head, next);
+    bin_of     = cell_of;
+    bin_x0     = xmin;
+    bin_y0     = ymin;
+    bin_h      = h;
+    bin_nx     = nx;
+    bin_ny     = ny;
+    bins_valid = true;
     // Centres of two overlapping boxes are less than h apart in x and in
     // y, so the partner is in one of the 3 x 3 cells around. Each chunk of
     // first triangles lists its pairs (on the threads); the order of the
@@ -294,6 +312,169 @@ namespace fdem
     sort_runs_by_group(triangles_, start, candidates_);
   }
 
+  bool
+  ContactSearch::insert_changes(const NodalState &s, bool &changed)
+  {
+    changed              = false;
+    const std::size_t nt = triangles_.size();
+    // The triangles whose pairs are not listed as they are now: regrouped
+    // ones (a cell on a new crack, the part of a fragment that broke off),
+    // then the new ones, in ascending order.
+    std::vector<unsigned int> C;
+    for (std::size_t i = 0; i < n_binned; ++i)
+      if (triangles_[i].group != listed_group[i])
+        C.push_back(i);
+    if (C.empty() && nt == n_binned)
+      return true;
+    if (!bins_valid || buffer <= 0)
+      return false;
+    const unsigned int none = std::numeric_limits<unsigned int>::max();
+    const double       m    = 0.5 * buffer;
+    const std::size_t  n_old = n_binned;
+    // A new triangle's box around the positions its points are watched
+    // from: the last rebuild's for a watched node, now for a node watched
+    // from now on. Each point stays within half the buffer of it until the
+    // next rebuild, so the box grown by that holds the triangle until
+    // then, as the rebuild's boxes do. It must fit the bins (one bin, the
+    // largest box, around each centre); else the list is rebuilt.
+    for (std::size_t i = n_old; i < nt; ++i)
+      {
+        const double big  = std::numeric_limits<double>::max();
+        double       b[4] = {big, -big, big, -big};
+        for (const unsigned int p : triangles_[i].point)
+          {
+            double x, y;
+            if (p >= n_nodes)
+              {
+                x = rigid_x[p - n_nodes];
+                y = rigid_y[p - n_nodes];
+              }
+            else
+              {
+                if (watch_slot[p] == none)
+                  {
+                    watch_slot[p] = moving.size();
+                    moving.push_back(p);
+                    x_built.push_back(s.x[p]);
+                    y_built.push_back(s.y[p]);
+                  }
+                x = x_built[watch_slot[p]];
+                y = y_built[watch_slot[p]];
+              }
+            b[0] = std::min(b[0], x);
+            b[1] = std::max(b[1], x);
+            b[2] = std::min(b[2], y);
+            b[3] = std::max(b[3], y);
+          }
+        b[0] -= m;
+        b[1] += m;
+        b[2] -= m;
+        b[3] += m;
+        const double fx = (0.5 * (b[0] + b[1]) - bin_x0) / bin_h;
+        const double fy = (0.5 * (b[2] + b[3]) - bin_y0) / bin_h;
+        if (!(b[1] - b[0] <= bin_h && b[3] - b[2] <= bin_h && fx >= 0 &&
+              fy >= 0 && fx < bin_nx && fy < bin_ny))
+          return false;
+        const unsigned int bin =
+          std::min(bin_ny - 1, static_cast<unsigned int>(fy)) * bin_nx +
+          std::min(bin_nx - 1, static_cast<unsigned int>(fx));
+        box.insert(box.end(), b, b + 4);
+        bin_of.push_back(bin);
+        next.push_back(head[bin]);
+        head[bin] = i;
+        listed_group.push_back(triangles_[i].group);
+        C.push_back(i);
+      }
+    n_binned = nt;
+
+    std::vector<char> mark(nt, 0);
+    for (const unsigned int c : C)
+      mark[c] = 1;
+    const auto oriented = [this](const unsigned int a, const unsigned int b) {
+      return triangles_[a].group < triangles_[b].group ?
+               std::make_pair(a, b) :
+               std::make_pair(b, a);
+    };
+    // Listed pairs of a changed triangle, turned by the new groups; the
+    // others keep their place.
+    std::vector<std::pair<unsigned int, unsigned int>> kept, extra;
+    kept.reserve(candidates_.size());
+    for (const auto &[a, b] : candidates_)
+      if (!(mark[a] | mark[b]))
+        kept.emplace_back(a, b);
+      else if (triangles_[a].group != triangles_[b].group)
+        extra.push_back(oriented(a, b));
+    // Pairs that the change makes: in the bins around each changed
+    // triangle, those of different groups now whose boxes overlap and that
+    // were not listed (both binned before, of different groups then). A
+    // pair of two changed triangles is taken from the higher one.
+    for (const unsigned int c : C)
+      {
+        const unsigned int ix = bin_of[c] % bin_nx, iy = bin_of[c] / bin_nx;
+        const auto        &tc = triangles_[c];
+        const double      *bc = &box[4 * c];
+        for (unsigned int jy = (iy > 0 ? iy - 1 : 0);
+             jy <= std::min(bin_ny - 1, iy + 1);
+             ++jy)
+          for (unsigned int jx = (ix > 0 ? ix - 1 : 0);
+               jx <= std::min(bin_nx - 1, ix + 1);
+               ++jx)
+            for (unsigned int j = head[jy * bin_nx + jx]; j != none;
+                 j      = next[j])
+              {
+                if (j == c || (mark[j] && j < c))
+                  continue;
+                const auto &tj = triangles_[j];
+                if (tc.group == tj.group || (tc.rigid && tj.rigid))
+                  continue;
+                const double *bj = &box[4 * j];
+                if (bc[0] > bj[1] || bj[0] > bc[1] || bc[2] > bj[3] ||
+                    bj[2] > bc[3])
+                  continue;
+                if (c < n_old && j < n_old && listed_group[c] != listed_group[j])
+                  continue;
+                extra.push_back(oriented(c, j));
+              }
+      }
+    for (const unsigned int c : C)
+      listed_group[c] = triangles_[c].group;
+    // The order of the list: by first triangle, then the group of the
+    // second, then the second.
+    const auto before = [this](const std::pair<unsigned int, unsigned int> &a,
+                               const std::pair<unsigned int, unsigned int> &b) {
+      if (a.first != b.first)
+        return a.first < b.first;
+      const std::uint64_t ga = triangles_[a.second].group;
+      const std::uint64_t gb = triangles_[b.second].group;
+      return ga < gb || (ga == gb && a.second < b.second);
+    };
+    std::sort(extra.begin(), extra.end(), before);
+    candidates_.resize(kept.size() + extra.size());
+    std::merge(kept.begin(),
+               kept.end(),
+               extra.begin(),
+               extra.end(),
+               candidates_.begin(),
+               before);
+    changed = true;
+    return true;
+  }
+
+  void
+  ContactSearch::rebin()
+  {
+    const unsigned int none = std::numeric_limits<unsigned int>::max();
+    watch_slot.assign(n_nodes, none);
+    for (std::size_t k = 0; k < moving.size(); ++k)
+      watch_slot[moving[k]] = k;
+    if (!bins_valid)
+      return;
+    head.assign(std::size_t(bin_nx) * bin_ny, none);
+    next.assign(n_binned, none);
+    bin_of =
+      bin_boxes(box, bin_x0, bin_y0, bin_h, bin_nx, bin_ny, head, next);
+  }
+
   void
   ContactSearch::transfer(const CheckpointGroup &g, const bool loading)
   {
@@ -320,8 +501,37 @@ namespace fdem
     fdem::transfer(g, loading, "dirty", dirty);
     fdem::transfer(g, loading, "rebuilds", rebuilds);
     fdem::transfer(g, loading, "version", version_);
+    // The bins of the last rebuild (checkpoints of 2026-12-20 on; an older
+    // one rebuilds the list at its first crack).
+    if (!loading || g.exists("bin_box"))
+      {
+        fdem::transfer(g, loading, "bin_box", box);
+        fdem::transfer(g, loading, "bin_listed_group", listed_group);
+        fdem::transfer(g, loading, "bin_n_binned", n_binned);
+        fdem::transfer(g, loading, "bin_valid", bins_valid);
+        fdem::transfer(g, loading, "bin_x0", bin_x0);
+        fdem::transfer(g, loading, "bin_y0", bin_y0);
+        fdem::transfer(g, loading, "bin_h", bin_h);
+        fdem::transfer(g, loading, "bin_nx", bin_nx);
+        fdem::transfer(g, loading, "bin_ny", bin_ny);
+      }
+    else
+      {
+        bins_valid = false;
+        n_binned   = triangles_.size();
+        box.assign(4 * std::size_t(n_binned), 0.);
+        listed_group.resize(n_binned);
+        for (std::size_t i = 0; i < n_binned; ++i)
+          listed_group[i] = triangles_[i].group;
+      }
     if (!loading)
       return;
+    if (box.size() != 4 * std::size_t(n_binned) ||
+        listed_group.size() != n_binned || n_binned > t.size())
+      throw InputError(g.file() +
+                       ": the contact search's bins of the checkpoint do not "
+                       "match its triangles");
+    rebin();
     for (const auto &tri : t)
       for (const unsigned int p : tri.point)
         if (p >= n_nodes + rigid_x.size())

@@ -228,7 +228,6 @@ namespace fdem
       for (const int i : S->tri[c])
         if (i >= 0)
           triangles_[i].group = S->group(c, cell_group);
-    dirty = true;
     ++version_;
   }
 

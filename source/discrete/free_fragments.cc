@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace fdem
 {
@@ -13,28 +12,63 @@ namespace fdem
                      const std::vector<double>        &Y,
                      const std::vector<double>        &shear_wave_speed)
   {
-    label_of_node                    = node_label;
-    const std::size_t             nn = node_label.size();
-    std::map<std::uint32_t, bool> is_supported;
+    label_of_node        = node_label;
+    const std::size_t nn = node_label.size();
+    // Labels are cell indices over the scene, so a table by label is
+    // about the size of the node arrays; a scene with larger labels gets
+    // them ranked by a sort first. This runs after every step in which
+    // fragments break apart: no tree.
+    std::uint32_t max_label = 0;
+    for (const std::uint32_t l : node_label)
+      max_label = std::max(max_label, l);
+    std::vector<std::uint32_t> distinct; // rank -> label
+    std::vector<int>           node_rank(nn);
+    if (max_label < 8 * nn + 1024)
+      {
+        std::vector<int> rank_of(std::size_t(max_label) + 1, -1);
+        for (const std::uint32_t l : node_label)
+          rank_of[l] = 0;
+        for (std::size_t l = 0; l < rank_of.size(); ++l)
+          if (rank_of[l] == 0)
+            {
+              rank_of[l] = distinct.size();
+              distinct.push_back(l);
+            }
+        for (std::size_t i = 0; i < nn; ++i)
+          node_rank[i] = rank_of[node_label[i]];
+      }
+    else
+      {
+        distinct = node_label;
+        std::sort(distinct.begin(), distinct.end());
+        distinct.erase(std::unique(distinct.begin(), distinct.end()),
+                       distinct.end());
+        for (std::size_t i = 0; i < nn; ++i)
+          node_rank[i] =
+            std::lower_bound(distinct.begin(), distinct.end(), node_label[i]) -
+            distinct.begin();
+      }
+    std::vector<char> has_support(distinct.size(), 0);
     for (std::size_t i = 0; i < nn; ++i)
-      is_supported[node_label[i]] = is_supported[node_label[i]] || supported[i];
-    std::map<std::uint32_t, int> index;
+      has_support[node_rank[i]] |= supported[i] ? 1 : 0;
+    // Free fragments in the order of their labels.
+    std::vector<int> index(distinct.size(), -1);
     labels.clear();
-    for (const auto &[l, sup] : is_supported)
-      if (!sup)
+    for (std::size_t r = 0; r < distinct.size(); ++r)
+      if (!has_support[r])
         {
-          index[l] = labels.size();
-          labels.push_back(l);
+          index[r] = labels.size();
+          labels.push_back(distinct[r]);
         }
     fragment_of_node.assign(nn, -1);
     std::vector<unsigned int> count(labels.size() + 1, 0);
     for (std::size_t i = 0; i < nn; ++i)
       {
-        const auto it = index.find(node_label[i]);
-        if (it != index.end())
+        const int f = index[node_rank[i]];
+        if (f >= 0)
           {
-            fragment_of_node[i] = it->second;
-            ++count[it->second + 1];
+            fragment_of_node[i] = f;
+            ++count[f + 1];
           }
       }
     begin_.assign(labels.size() + 1, 0);

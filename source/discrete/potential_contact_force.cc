@@ -53,12 +53,49 @@ namespace fdem
   {
     if (prepared_for == search_.version())
       return;
+    // A loaded checkpoint or new joints: everything again.
+    if (prepared_for == static_cast<unsigned long>(-1))
+      prepared_edges.clear();
     prepared_for     = search_.version();
     const auto &tris = search_.triangles();
     const auto  nt   = tris.size();
-    tri_length.assign(nt, 0);
-    tri_height.assign(nt, 0);
+    // The length and height of a triangle change only with its free edges
+    // (crack faces opened on it) or when it is new: after a step in which
+    // interfaces broke, only those are computed again.
+    const std::size_t n_prepared = std::min<std::size_t>(prepared_edges.size(), nt);
+    tri_length.resize(nt, 0);
+    tri_height.resize(nt, 0);
+    prepared_edges.resize(nt);
+    for (std::size_t i = 0; i < nt; ++i)
+      {
+        const auto &t = tris[i];
+        if (i < n_prepared && prepared_edges[i] == t.free_edges)
+          continue;
+        prepared_edges[i] = t.free_edges;
+        double L[3];
+        double X[3][2];
+        for (unsigned int e = 0; e < 3; ++e)
+          {
+            const unsigned int p = t.point[e];
+            X[e][0]              = search_.reference_px(s, p);
+            X[e][1]              = search_.reference_py(s, p);
+          }
+        double longest = 0, free_length = 0;
+        for (unsigned int e = 0; e < 3; ++e)
+          {
+            L[e]    = std::hypot(X[(e + 1) % 3][0] - X[e][0],
+                              X[(e + 1) % 3][1] - X[e][1]);
+            longest = std::max(longest, L[e]);
+            if (t.free_edges & (1u << e))
+              free_length += L[e];
+          }
+        tri_length[i] = free_length > 0 ? free_length : longest;
+        tri_height[i] = cross(X[0], X[1], X[2]) / longest;
+      }
     tri_joint_point.assign(nt, -1);
+    keys_for = static_cast<unsigned long>(-1);
+    if (joints.empty() && joint_points_.empty())
+      return;
     std::map<std::pair<unsigned int, unsigned int>, unsigned int> old;
     for (unsigned int k = 0; k < joint_points_.size(); ++k)
       old[{joint_points_[k].owner, joint_points_[k].cell}] = k;
@@ -83,17 +120,9 @@ namespace fdem
             X[e][0]              = search_.reference_px(s, p);
             X[e][1]              = search_.reference_py(s, p);
           }
-        double longest = 0, free_length = 0;
         for (unsigned int e = 0; e < 3; ++e)
-          {
-            L[e]    = std::hypot(X[(e + 1) % 3][0] - X[e][0],
-                              X[(e + 1) % 3][1] - X[e][1]);
-            longest = std::max(longest, L[e]);
-            if (t.free_edges & (1u << e))
-              free_length += L[e];
-          }
-        tri_length[i] = free_length > 0 ? free_length : longest;
-        tri_height[i] = cross(X[0], X[1], X[2]) / longest;
+          L[e] = std::hypot(X[(e + 1) % 3][0] - X[e][0],
+                            X[(e + 1) % 3][1] - X[e][1]);
         for (unsigned int j = 0; j < joints.size(); ++j)
           {
             const auto &J = joints[j];
@@ -155,6 +184,10 @@ namespace fdem
     key_tri.clear();
     key_begin.clear();
     history.clear();
+    keys.reserve(cands.size());
+    key_tri.reserve(cands.size());
+    key_begin.reserve(cands.size() + 1);
+    history.reserve(cands.size());
     std::size_t o = 0; // merge position in the old keys
     for (unsigned int q = 0; q < cands.size(); ++q)
       {
@@ -177,7 +210,7 @@ namespace fdem
                             History());
       }
     key_begin.push_back(cands.size());
-    pending.assign(keys.size(), Pending());
+    key_slot.assign(keys.size(), -1);
   }
 
   // Long on purpose: the hot loop kept in one piece for the compiler.
@@ -205,12 +238,24 @@ namespace fdem
     auto               vel   = [&](const unsigned int p, const unsigned int d) {
       return p < nn ? (d ? s.vy[p] : s.vx[p]) : 0.;
     };
-    auto add = [&](ContactChunk      &out,
+    // On one thread the forces go straight to the nodes, in the order the
+    // chunks' lists would add them.
+    const bool one_chunk = parallel::n_threads() == 1;
+    double    *fx = s.fx.data(), *fy = s.fy.data();
+    auto       add = [&](ContactChunk      &out,
                    const unsigned int p,
                    const double       gx,
                    const double       gy) {
       if (p < nn)
-        out.adds.push_back({p, gx, gy});
+        {
+          if (one_chunk)
+            {
+              fx[p] += gx;
+              fy[p] += gy;
+            }
+          else
+            out.adds.push_back({p, gx, gy});
+        }
     };
 
     // The contacts (runs of candidates with one first triangle) in chunks
@@ -229,6 +274,7 @@ namespace fdem
         c.wall_adds.clear();
         c.removed.clear();
         c.levers.clear();
+        c.pend.clear();
         c.active_pairs = 0;
         c.k0 = c.k1 = 0;
         c.overlap   = Overlap();
@@ -255,7 +301,7 @@ namespace fdem
                         });
     const double *box      = tri_box.data();
     const auto    contacts = [&](const std::size_t k0, const std::size_t k1) {
-      ContactChunk &out = contact_chunks[k0 / parallel::contact_chunk_size];
+      ContactChunk &out = contact_chunks[k0 / keys_per_chunk];
       out.k0            = k0;
       out.k1            = k1;
       // The pairs of one contact, in a buffer kept by each thread across
@@ -263,9 +309,8 @@ namespace fdem
       thread_local std::vector<PairForce> pf;
       for (std::size_t k = k0; k < k1; ++k)
         {
-          Pending       &pd     = pending[k];
+          key_slot[k]           = -1;
           const History &old    = history[k];
-          pd                    = Pending();
           const unsigned int ci = cands[key_begin[k]].first;
           const auto        &tc = tris[ci];
           double             X[6][2];
@@ -336,13 +381,11 @@ namespace fdem
                   other ?
                  tri_joint_point[ci] :
                  -1;
+          // Contact lost (or none): the energy of the stick spring is
+          // released in end_step().
           if (pf.empty())
-            {
-              // Contact lost: the energy of the stick spring is released.
-              pd.joint_point = tri_joint_point[ci];
-              continue;
-            }
-          pd.active      = true;
+            continue;
+          Pending pd;
           pd.joint_point = jp;
           const Law &law = laws[tc.owner * n_owners + other];
           out.active_pairs += pf.size();
@@ -448,12 +491,17 @@ namespace fdem
                     out.levers.push_back({tt.point[i], -om * r.bt[i]});
                 }
             }
-          pd.end = out.levers.size();
+          pd.end      = out.levers.size();
+          key_slot[k] = out.pend.size();
+          out.pend.push_back(pd);
         }
     };
+    // for_range hands the whole range to one call on one thread.
+    keys_per_chunk = one_chunk ?
+                       std::max<std::size_t>(keys.size(), 1) :
+                       parallel::contact_chunk_size;
     parallel::for_range(keys.size(), contacts, parallel::contact_chunk_size);
 
-    double *fx = s.fx.data(), *fy = s.fy.data();
     walls_.clear_step();
     for (auto &c : contact_chunks)
       {
@@ -469,16 +517,15 @@ namespace fdem
         levers.insert(levers.end(), c.levers.begin(), c.levers.end());
         removed.insert(removed.end(), c.removed.begin(), c.removed.end());
         active_pairs += c.active_pairs;
-        for (std::size_t k = c.k0; k < c.k1; ++k)
-          if (pending[k].active)
-            {
-              pending[k].begin += offset;
-              pending[k].end += offset;
-            }
+        for (auto &pd : c.pend)
+          {
+            pd.begin += offset;
+            pd.end += offset;
+          }
       }
-    for (std::size_t k = 0; k < keys.size(); ++k)
-      if (pending[k].active)
-        sum_normal += pending[k].normal;
+    for (const auto &c : contact_chunks)
+      for (const auto &pd : c.pend)
+        sum_normal += pd.normal;
 
     // Restitution and tangential damping in the fragments' rigid motion,
     // on the active contacts in key order (serial: the same for any thread
@@ -488,9 +535,10 @@ namespace fdem
         damped_contacts.clear();
         for (std::size_t k = 0; k < keys.size(); ++k)
           {
-            const Pending &pd = pending[k];
-            if (!pd.active || !(pd.normal > 0))
+            const Pending *p = pending_of(k);
+            if (!p || !(p->normal > 0))
               continue;
+            const Pending &pd = *p;
             const auto &tc  = tris[key_tri[k]];
             const Law  &law = laws[tc.owner * n_owners + pd.other];
             RigidBodyContactDamping::Contact c;
@@ -533,31 +581,36 @@ namespace fdem
     // what friction (or the joint) dissipated.
     for (unsigned int k = 0; k < keys.size(); ++k)
       {
-        const Pending &pd = pending[k];
-        const double   E0 = history[k].k > 0 ?
-                              0.5 * history[k].T * history[k].T / history[k].k :
-                              0.;
-        double         E1 = 0, work_t = 0;
-        if (pd.active)
+        History     &h  = history[k];
+        const double E0 = h.k > 0 ? 0.5 * h.T * h.T / h.k : 0.;
+        const Pending *pd = pending_of(k);
+        if (!pd)
           {
-            E1        = 0.5 * pd.h.T * pd.h.T / pd.h.k;
-            double vt = 0;
-            for (unsigned int q = pd.begin; q < pd.end; ++q)
-              {
-                const auto &[p, c] = levers[q];
-                vt += c * (pd.t[0] * s.vx[p] + pd.t[1] * s.vy[p]);
-              }
-            work_t = pd.h.T * 0.5 * (vt + pd.vt_old) * last_dt;
+            // Not in contact: the spring's energy is released, the
+            // history starts again.
+            (tri_joint_point[key_tri[k]] >= 0 ? dissipated_joint :
+                                                dissipated_friction) += E0;
+            if (h.k != 0 || h.T != 0 || h.a_max != 0)
+              h = History();
+            continue;
           }
-        const double d = -work_t - (E1 - E0);
-        (pd.joint_point >= 0 ? dissipated_joint : dissipated_friction) += d;
-        history[k] = pd.h;
-        if (pd.joint_point >= 0 && pd.active)
+        const double E1 = 0.5 * pd->h.T * pd->h.T / pd->h.k;
+        double       vt = 0;
+        for (unsigned int q = pd->begin; q < pd->end; ++q)
           {
-            auto &jp = joint_points_[pd.joint_point];
-            jp.slip += pd.slip;
-            jp.shear      = pd.h.T;
-            jp.normal     = pd.normal;
+            const auto &[p, c] = levers[q];
+            vt += c * (pd->t[0] * s.vx[p] + pd->t[1] * s.vy[p]);
+          }
+        const double work_t = pd->h.T * 0.5 * (vt + pd->vt_old) * last_dt;
+        const double d      = -work_t - (E1 - E0);
+        (pd->joint_point >= 0 ? dissipated_joint : dissipated_friction) += d;
+        h = pd->h;
+        if (pd->joint_point >= 0)
+          {
+            auto &jp = joint_points_[pd->joint_point];
+            jp.slip += pd->slip;
+            jp.shear      = pd->h.T;
+            jp.normal     = pd->normal;
             jp.in_contact = true;
             jp.touched    = true;
           }

@@ -80,6 +80,6 @@ namespace fdem
           throw InputError(file + ": bad contact keys in the checkpoint");
         key_tri[k] = cands[key_begin[k]].first;
       }
-    pending.assign(keys.size(), Pending());
+    key_slot.assign(keys.size(), -1);
   }
 } // namespace fdem

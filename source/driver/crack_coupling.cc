@@ -55,7 +55,8 @@ namespace fdem
                                     faces[b->index],
                                     contact_groups(
                                       fragments.cell_fragments(b->index)));
-    hand_fragments_to_contact();
+    if (fragments.n_fragments() != cracks.n_fragments)
+      hand_fragments_to_contact();
   }
 
   void
@@ -94,6 +95,7 @@ namespace fdem
           cs[i]           = std::sqrt(mat.lame_mu() / mat.density);
           xi[i]           = b->parameters.vibration_damping_ratio;
         }
+    cracks.n_fragments = fragments.n_fragments();
     free_fragments.set(node_label, supported, s.X, s.Y, cs);
     contact.set_fragments(free_fragments);
     vibration.set_fragments(free_fragments, xi);

@@ -50,6 +50,9 @@ namespace fdem
   {
     unsigned int topology = 0;
     std::size_t  n_handed = 0;
+    // Fragments at the last hand-over to the contact's damping: fragments
+    // only split, so the same count is the same partition.
+    unsigned int n_fragments = 0;
   };
 
   struct Simulation::Impl

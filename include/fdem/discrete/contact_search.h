@@ -86,7 +86,8 @@ namespace fdem
     // (appended: the indices of the other triangles do not change). Every
     // other cell of the body takes the group of cell_group. The cost is
     // proportional to the cells touched plus one flat pass over the body's
-    // triangles; the candidate list is rebuilt at the next update.
+    // triangles; the next update adds the pairs that the new triangles and
+    // groups make to the candidate list (update()).
     void
     open_faces(unsigned int                                              owner,
                const std::vector<std::pair<unsigned int, unsigned int>> &faces,
@@ -95,8 +96,15 @@ namespace fdem
     void
     add_triangles(const std::vector<Triangle> &triangles);
 
-    // Rebuilds the candidate list if needed (first call, new triangles,
-    // or a node moved more than half the buffer). Returns whether it did.
+    // Rebuilds the candidate list if needed (first call, triangles added
+    // by add_triangles, or a node moved more than half the buffer), or
+    // adds to it the pairs that faces opened since the last update make:
+    // the pairs of the new triangles and of the triangles whose group
+    // changed, found in the bins of the last rebuild with the boxes of
+    // that rebuild (a new triangle's box from the positions its points
+    // were watched from), so that the list is the one a rebuild at the
+    // last rebuild's positions would have made. Returns whether the list
+    // changed.
     bool
     update(const NodalState &s);
 
@@ -174,6 +182,15 @@ namespace fdem
   private:
     void
     rebuild(const NodalState &s);
+    // The pairs of new and regrouped triangles into the list (update());
+    // false if the bins of the last rebuild cannot hold a new triangle
+    // (then the list is rebuilt).
+    bool
+    insert_changes(const NodalState &s, bool &changed);
+    // The bins from the boxes of the binned triangles (after a restart),
+    // and the watched node of each node.
+    void
+    rebin();
 
     // What a body's surface needs to open faces: per cell its contact
     // triangles (-1: none), the orientation of its halves, its free faces
@@ -233,9 +250,19 @@ namespace fdem
     bool                      dirty    = true;
     unsigned long             rebuilds = 0;
     unsigned long             version_ = 0;
-    // Grid scratch (counting sort by cell).
-    std::vector<unsigned int> head, next;
-    std::vector<double>       box;
+    // The bins of the last rebuild, kept for the pairs of faces opened
+    // since (insert_changes()): per binned triangle its grown box (at the
+    // positions its points are watched from), its bin and the group it had
+    // when its pairs were listed; a list per bin (head, next).
+    std::vector<unsigned int>  head, next, bin_of;
+    std::vector<double>        box;
+    std::vector<std::uint64_t> listed_group;
+    unsigned int               n_binned = 0;
+    bool                       bins_valid = false;
+    double                     bin_x0 = 0, bin_y0 = 0, bin_h = 0;
+    unsigned int               bin_nx = 0, bin_ny = 0;
+    // Per node its index in `moving` (none: not watched).
+    std::vector<unsigned int> watch_slot;
   };
 } // namespace fdem
 

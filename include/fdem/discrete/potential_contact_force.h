@@ -254,7 +254,6 @@ namespace fdem
       unsigned int begin = 0, end = 0; // into levers
       double       normal      = 0;
       int          joint_point = -1;
-      bool         active      = false;
     };
 
     void
@@ -275,6 +274,8 @@ namespace fdem
     // y min, y max), for the first test of every candidate pair.
     std::vector<double> tri_box;
     std::vector<int>    tri_joint_point;
+    // The free edges each triangle's length and height were computed for.
+    std::vector<unsigned char> prepared_edges;
     unsigned long       prepared_for = static_cast<unsigned long>(-1);
     unsigned long       keys_for     = static_cast<unsigned long>(-1);
 
@@ -285,7 +286,22 @@ namespace fdem
     // then group).
     std::vector<unsigned int> key_tri;
     std::vector<History>      history;
-    std::vector<Pending>      pending;
+    // Per contact, its place in its chunk's list of active contacts this
+    // step (ContactChunk::pend), or -1: most candidate contacts of a scene
+    // are not touching in a given step, and a flat array of full records
+    // (about 160 bytes per contact, written and read every step) cost
+    // more than the contact forces in a cracking body (doc/performance.md).
+    std::vector<int> key_slot;
+    // The keys per chunk of this step's loop (all of them on one thread).
+    std::size_t keys_per_chunk = 1;
+    // The active contact of key k this step (nullptr: not in contact).
+    const Pending *
+    pending_of(const std::size_t k) const
+    {
+      const int slot = key_slot[k];
+      return slot < 0 ? nullptr :
+                        &contact_chunks[k / keys_per_chunk].pend[slot];
+    }
 
     // A nodal force and its power with the old half-step velocities.
     struct NodalForce
@@ -318,6 +334,7 @@ namespace fdem
       std::vector<WallAdd>                         wall_adds;
       std::vector<NodalForce>                      removed;
       std::vector<std::pair<unsigned int, double>> levers;
+      std::vector<Pending>                         pend; // active, key order
       unsigned int                                 active_pairs = 0;
       std::size_t                                  k0 = 0, k1 = 0;
       Overlap overlap; // deepest in this chunk, first in loop order
