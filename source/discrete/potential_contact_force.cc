@@ -188,15 +188,19 @@ namespace fdem
     key_tri.reserve(cands.size());
     key_begin.reserve(cands.size() + 1);
     history.reserve(cands.size());
-    std::size_t o = 0; // merge position in the old keys
+    std::size_t   o      = 0; // merge position in the old keys
+    unsigned int  last_i = std::numeric_limits<unsigned int>::max();
+    std::uint64_t last_g = 0;
     for (unsigned int q = 0; q < cands.size(); ++q)
       {
-        const unsigned int i = cands[q].first;
-        const auto        &c = tris[i];
-        const Key          key{c.owner, c.cell, tris[cands[q].second].group};
-        if (q > 0 && i == cands[q - 1].first &&
-            tris[cands[q - 1].second].group == key.group)
+        const unsigned int  i = cands[q].first;
+        const std::uint64_t g = tris[cands[q].second].group;
+        if (i == last_i && g == last_g)
           continue;
+        last_i = i;
+        last_g = g;
+        const auto &c = tris[i];
+        const Key   key{c.owner, c.cell, g};
         keys.push_back(key);
         key_tri.push_back(i);
         key_begin.push_back(q);
@@ -310,22 +314,36 @@ namespace fdem
       for (std::size_t k = k0; k < k1; ++k)
         {
           key_slot[k]           = -1;
-          const History &old    = history[k];
-          const unsigned int ci = cands[key_begin[k]].first;
-          const auto        &tc = tris[ci];
-          double             X[6][2];
+          const unsigned int ci = key_tri[k];
+          const double      *cb = &box[4 * ci];
+          // Most contacts have no candidate whose box overlaps the
+          // contactor's in a given step (in a cracking body nine in ten):
+          // they are passed over on the boxes alone, before the contactor's
+          // points and history are read.
+          unsigned int q0 = key_begin[k];
+          for (; q0 < key_begin[k + 1]; ++q0)
+            {
+              const double *tb = &box[4 * cands[q0].second];
+              if (!((tb[1] < cb[0]) | (tb[0] > cb[1]) | (tb[3] < cb[2]) |
+                    (tb[2] > cb[3])))
+                break;
+            }
+          if (q0 == key_begin[k + 1])
+            continue;
+          const History &old = history[k];
+          const auto    &tc  = tris[ci];
+          double         X[6][2];
           for (unsigned int i = 0; i < 3; ++i)
             {
               X[i][0] = search_.px(s, tc.point[i]);
               X[i][1] = search_.py(s, tc.point[i]);
             }
-          const double *cb = &box[4 * ci];
           pf.clear();
           double N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
           // Force-weighted point and the two sides' velocities there.
           double       Pw[2] = {0, 0}, vcw[2] = {0, 0}, vtw[2] = {0, 0};
           unsigned int other = 0;
-          for (unsigned int q = key_begin[k]; q < key_begin[k + 1]; ++q)
+          for (unsigned int q = q0; q < key_begin[k + 1]; ++q)
             {
               const unsigned int tj = cands[q].second;
               const double      *tb = &box[4 * tj];

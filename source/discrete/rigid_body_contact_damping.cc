@@ -184,10 +184,17 @@ namespace fdem
     dash_beta.assign(pairs.size(), 0.);
     // A pair keeps its cycle through short losses of contact (the surface
     // of a stiff body chatters within one impact); it is forgotten only
-    // after a long separation, and a new approach starts a new cycle.
-    for (auto it = cycles.begin(); it != cycles.end();)
-      it = s.step - it->second.last_step > forget_after ? cycles.erase(it) :
-                                                          std::next(it);
+    // after a long separation, and a new approach starts a new cycle. A
+    // forgotten cycle is one last seen more than forget_after steps ago
+    // (stale() below, when the pair is looked up); the map is swept of them
+    // now and then only, as a pass over it in every step cost more than
+    // the rest of the damping in a cracking body.
+    const auto stale = [&s](const Cycle &c) {
+      return s.step - c.last_step > forget_after;
+    };
+    if (s.step % forget_after == 0)
+      for (auto it = cycles.begin(); it != cycles.end();)
+        it = stale(it->second) ? cycles.erase(it) : std::next(it);
     for (std::size_t q = 0; q < pairs.size(); ++q)
       {
         const auto &p = pairs[q];
@@ -210,6 +217,8 @@ namespace fdem
         // within one impact (a stiff or rotating body rocks on its
         // contacts) keeps the cycle and its largest approach.
         auto &cycle = cycles[p.key];
+        if (stale(cycle))
+          cycle = Cycle();
         // A new approach after the pair left contact in a rebound is a new
         // event (the next bounce); a loss of contact while approaching (the
         // surface of a stiff body chatters) is not.
