@@ -132,11 +132,8 @@ namespace
         const double L = 20. * n / 90, H = 10. * n / 90;
         std::ofstream("bench_stack.geo") << rectangle(L, H, 2 * n, n);
         char floor[128];
-        std::snprintf(floor,
-                      sizeof(floor),
-                      "%g, -0.001; %g, -0.001",
-                      -0.05 * L,
-                      1.05 * L);
+        std::snprintf(
+          floor, sizeof(floor), "%g, -0.001; %g, -0.001", -0.05 * L, 1.05 * L);
         prm = "subsection Scene\n set Mesh file = " + here +
               "bench_stack.geo\n set Gravity = 0, -9.81\nend\n"
               "subsection Bodies\n set Names = rock\nend\n"

@@ -1,5 +1,4 @@
 #include <fdem/base/parallel.h>
-#include <fdem/boundary/kinematic_constraints.h>
 #include <fdem/core/central_difference.h>
 
 #include <algorithm>

@@ -244,7 +244,7 @@ namespace fdem
       return;
 
     // Boxes grown by half the buffer.
-    const double m = 0.5 * buffer;
+    const double m    = 0.5 * buffer;
     const Extent e    = grow_boxes(*this, s, m, box);
     const double xmin = e.xmin, xmax = e.xmax, ymin = e.ymin, ymax = e.ymax,
                  D = e.D;
@@ -313,31 +313,17 @@ namespace fdem
   }
 
   bool
-  ContactSearch::insert_changes(const NodalState &s, bool &changed)
+  ContactSearch::bin_new_triangles(const NodalState &s)
   {
-    changed              = false;
-    const std::size_t nt = triangles_.size();
-    // The triangles whose pairs are not listed as they are now: regrouped
-    // ones (a cell on a new crack, the part of a fragment that broke off),
-    // then the new ones, in ascending order.
-    std::vector<unsigned int> C;
-    for (std::size_t i = 0; i < n_binned; ++i)
-      if (triangles_[i].group != listed_group[i])
-        C.push_back(i);
-    if (C.empty() && nt == n_binned)
-      return true;
-    if (!bins_valid || buffer <= 0)
-      return false;
     const unsigned int none = std::numeric_limits<unsigned int>::max();
     const double       m    = 0.5 * buffer;
-    const std::size_t  n_old = n_binned;
     // A new triangle's box around the positions its points are watched
     // from: the last rebuild's for a watched node, now for a node watched
     // from now on. Each point stays within half the buffer of it until the
     // next rebuild, so the box grown by that holds the triangle until
     // then, as the rebuild's boxes do. It must fit the bins (one bin, the
     // largest box, around each centre); else the list is rebuilt.
-    for (std::size_t i = n_old; i < nt; ++i)
+    for (std::size_t i = n_binned; i < triangles_.size(); ++i)
       {
         const double big  = std::numeric_limits<double>::max();
         double       b[4] = {big, -big, big, -big};
@@ -383,31 +369,22 @@ namespace fdem
         next.push_back(head[bin]);
         head[bin] = i;
         listed_group.push_back(triangles_[i].group);
-        C.push_back(i);
       }
-    n_binned = nt;
+    return true;
+  }
 
-    std::vector<char> mark(nt, 0);
-    for (const unsigned int c : C)
-      mark[c] = 1;
-    const auto oriented = [this](const unsigned int a, const unsigned int b) {
-      return triangles_[a].group < triangles_[b].group ?
-               std::make_pair(a, b) :
-               std::make_pair(b, a);
-    };
-    // Listed pairs of a changed triangle, turned by the new groups; the
-    // others keep their place.
-    std::vector<std::pair<unsigned int, unsigned int>> kept, extra;
-    kept.reserve(candidates_.size());
-    for (const auto &[a, b] : candidates_)
-      if (!(mark[a] | mark[b]))
-        kept.emplace_back(a, b);
-      else if (triangles_[a].group != triangles_[b].group)
-        extra.push_back(oriented(a, b));
-    // Pairs that the change makes: in the bins around each changed
-    // triangle, those of different groups now whose boxes overlap and that
-    // were not listed (both binned before, of different groups then). A
-    // pair of two changed triangles is taken from the higher one.
+  void
+  ContactSearch::new_pairs(
+    const std::vector<unsigned int>                    &C,
+    const std::vector<char>                            &mark,
+    const std::size_t                                   n_old,
+    std::vector<std::pair<unsigned int, unsigned int>> &extra) const
+  {
+    const unsigned int none = std::numeric_limits<unsigned int>::max();
+    // In the bins around each changed triangle, the partners of different
+    // groups now whose boxes overlap and that were not listed (both binned
+    // before, of different groups then). A pair of two changed triangles
+    // is taken from the higher one.
     for (const unsigned int c : C)
       {
         const unsigned int ix = bin_of[c] % bin_nx, iy = bin_of[c] / bin_nx;
@@ -420,22 +397,64 @@ namespace fdem
                jx <= std::min(bin_nx - 1, ix + 1);
                ++jx)
             for (unsigned int j = head[jy * bin_nx + jx]; j != none;
-                 j      = next[j])
+                 j              = next[j])
               {
-                if (j == c || (mark[j] && j < c))
+                             if (j == c || (mark[j] && j < c))
                   continue;
                 const auto &tj = triangles_[j];
-                if (tc.group == tj.group || (tc.rigid && tj.rigid))
+                             if (tc.group == tj.group || (tc.rigid && tj.rigid))
                   continue;
                 const double *bj = &box[4 * j];
-                if (bc[0] > bj[1] || bj[0] > bc[1] || bc[2] > bj[3] ||
+                             if (bc[0] > bj[1] || bj[0] > bc[1] || bc[2] > bj[3] ||
                     bj[2] > bc[3])
                   continue;
-                if (c < n_old && j < n_old && listed_group[c] != listed_group[j])
+                if (c < n_old && j < n_old &&
+                    listed_group[c] != listed_group[j])
                   continue;
-                extra.push_back(oriented(c, j));
+                extra.push_back(tc.group < tj.group ? std::make_pair(c, j) :
+                                                      std::make_pair(j, c));
               }
       }
+  }
+
+  bool
+  ContactSearch::insert_changes(const NodalState &s, bool &changed)
+  {
+    changed              = false;
+    const std::size_t nt = triangles_.size();
+    // The triangles whose pairs are not listed as they are now: regrouped
+    // ones (a cell on a new crack, the part of a fragment that broke off),
+    // then the new ones, in ascending order.
+    std::vector<unsigned int> C;
+    for (std::size_t i = 0; i < n_binned; ++i)
+      if (triangles_[i].group != listed_group[i])
+        C.push_back(i);
+    if (C.empty() && nt == n_binned)
+      return true;
+    if (!bins_valid || buffer <= 0)
+      return false;
+    const std::size_t n_old = n_binned;
+    if (!bin_new_triangles(s))
+      return false;
+    for (std::size_t i = n_old; i < nt; ++i)
+      C.push_back(i);
+    n_binned = nt;
+
+    std::vector<char> mark(nt, 0);
+    for (const unsigned int c : C)
+      mark[c] = 1;
+    // Listed pairs of a changed triangle, turned by the new groups; the
+    // others keep their place.
+    std::vector<std::pair<unsigned int, unsigned int>> kept, extra;
+    kept.reserve(candidates_.size());
+    for (const auto &[a, b] : candidates_)
+      if (!(mark[a] | mark[b]))
+        kept.emplace_back(a, b);
+      else if (triangles_[a].group < triangles_[b].group)
+        extra.emplace_back(a, b);
+      else if (triangles_[b].group < triangles_[a].group)
+        extra.emplace_back(b, a);
+    new_pairs(C, mark, n_old, extra);
     for (const unsigned int c : C)
       listed_group[c] = triangles_[c].group;
     // The order of the list: by first triangle, then the group of the
@@ -471,8 +490,7 @@ namespace fdem
       return;
     head.assign(std::size_t(bin_nx) * bin_ny, none);
     next.assign(n_binned, none);
-    bin_of =
-      bin_boxes(box, bin_x0, bin_y0, bin_h, bin_nx, bin_ny, head, next);
+    bin_of = bin_boxes(box, bin_x0, bin_y0, bin_h, bin_nx, bin_ny, head, next);
   }
 
   void

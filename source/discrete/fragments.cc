@@ -17,7 +17,7 @@ namespace fdem
     first_cell.push_back(n_cells);
     body_cell_nodes.push_back(body.cell_nodes);
     body_first_node.push_back(body.first_node);
-    body_discontinuous.push_back(body.discontinuous);
+    body_fracturable.push_back(body.fracturable);
     n_nodes = std::max(n_nodes, body.first_node + body.n_nodes);
     built   = false;
   }
@@ -50,7 +50,7 @@ namespace fdem
         parent[std::max(ra, rb)] = std::min(ra, rb);
     };
     for (unsigned int b = 0; b < n_bodies; ++b)
-      if (!body_discontinuous[b])
+      if (!body_fracturable[b])
         for (unsigned int c = 1; c < body_cell_nodes[b].size(); ++c)
           join(first_cell[b], first_cell[b] + c);
     for (unsigned int i = 0; i < interfaces.n_interfaces(); ++i)

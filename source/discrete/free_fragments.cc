@@ -5,6 +5,49 @@
 
 namespace fdem
 {
+  namespace
+  {
+    // The distinct labels in ascending order and each node's rank among
+    // them. Labels are cell indices over the scene, so a table by label is
+    // about the size of the node arrays; a scene with larger labels gets
+    // them ranked by a sort. This runs after every step in which fragments
+    // break apart: no tree.
+    void
+    rank_labels(const std::vector<std::uint32_t> &node_label,
+                std::vector<std::uint32_t>       &distinct,
+                std::vector<int>                 &node_rank)
+    {
+      const std::size_t nn        = node_label.size();
+      std::uint32_t     max_label = 0;
+      for (const std::uint32_t l : node_label)
+        max_label = std::max(max_label, l);
+      distinct.clear();
+      if (max_label < 8 * nn + 1024)
+        {
+          std::vector<int> rank_of(std::size_t(max_label) + 1, -1);
+          for (const std::uint32_t l : node_label)
+            rank_of[l] = 0;
+          for (std::size_t l = 0; l < rank_of.size(); ++l)
+            if (rank_of[l] == 0)
+              {
+                rank_of[l] = distinct.size();
+                distinct.push_back(l);
+              }
+          for (std::size_t i = 0; i < nn; ++i)
+            node_rank[i] = rank_of[node_label[i]];
+          return;
+        }
+      distinct = node_label;
+      std::sort(distinct.begin(), distinct.end());
+      distinct.erase(std::unique(distinct.begin(), distinct.end()),
+                     distinct.end());
+      for (std::size_t i = 0; i < nn; ++i)
+        node_rank[i] =
+          std::lower_bound(distinct.begin(), distinct.end(), node_label[i]) -
+          distinct.begin();
+    }
+  } // namespace
+
   void
   FreeFragments::set(const std::vector<std::uint32_t> &node_label,
                      const std::vector<bool>          &supported,
@@ -12,42 +55,11 @@ namespace fdem
                      const std::vector<double>        &Y,
                      const std::vector<double>        &shear_wave_speed)
   {
-    label_of_node        = node_label;
-    const std::size_t nn = node_label.size();
-    // Labels are cell indices over the scene, so a table by label is
-    // about the size of the node arrays; a scene with larger labels gets
-    // them ranked by a sort first. This runs after every step in which
-    // fragments break apart: no tree.
-    std::uint32_t max_label = 0;
-    for (const std::uint32_t l : node_label)
-      max_label = std::max(max_label, l);
+    label_of_node                 = node_label;
+    const std::size_t          nn = node_label.size();
     std::vector<std::uint32_t> distinct; // rank -> label
     std::vector<int>           node_rank(nn);
-    if (max_label < 8 * nn + 1024)
-      {
-        std::vector<int> rank_of(std::size_t(max_label) + 1, -1);
-        for (const std::uint32_t l : node_label)
-          rank_of[l] = 0;
-        for (std::size_t l = 0; l < rank_of.size(); ++l)
-          if (rank_of[l] == 0)
-            {
-              rank_of[l] = distinct.size();
-              distinct.push_back(l);
-            }
-        for (std::size_t i = 0; i < nn; ++i)
-          node_rank[i] = rank_of[node_label[i]];
-      }
-    else
-      {
-        distinct = node_label;
-        std::sort(distinct.begin(), distinct.end());
-        distinct.erase(std::unique(distinct.begin(), distinct.end()),
-                       distinct.end());
-        for (std::size_t i = 0; i < nn; ++i)
-          node_rank[i] =
-            std::lower_bound(distinct.begin(), distinct.end(), node_label[i]) -
-            distinct.begin();
-      }
+    rank_labels(node_label, distinct, node_rank);
     std::vector<char> has_support(distinct.size(), 0);
     for (std::size_t i = 0; i < nn; ++i)
       has_support[node_rank[i]] |= supported[i] ? 1 : 0;

@@ -62,7 +62,8 @@ namespace fdem
     // The length and height of a triangle change only with its free edges
     // (crack faces opened on it) or when it is new: after a step in which
     // interfaces broke, only those are computed again.
-    const std::size_t n_prepared = std::min<std::size_t>(prepared_edges.size(), nt);
+    const std::size_t n_prepared =
+      std::min<std::size_t>(prepared_edges.size(), nt);
     tri_length.resize(nt, 0);
     tri_height.resize(nt, 0);
     prepared_edges.resize(nt);
@@ -94,8 +95,15 @@ namespace fdem
       }
     tri_joint_point.assign(nt, -1);
     keys_for = static_cast<unsigned long>(-1);
-    if (joints.empty() && joint_points_.empty())
-      return;
+    if (!joints.empty() || !joint_points_.empty())
+      map_joint_points(s);
+  }
+
+  void
+  PotentialContactForce::map_joint_points(const NodalState &s)
+  {
+    const auto &tris = search_.triangles();
+    const auto  nt   = tris.size();
     std::map<std::pair<unsigned int, unsigned int>, unsigned int> old;
     for (unsigned int k = 0; k < joint_points_.size(); ++k)
       old[{joint_points_[k].owner, joint_points_[k].cell}] = k;
@@ -164,7 +172,6 @@ namespace fdem
           }
       }
     joint_points_ = std::move(kept);
-    keys_for      = static_cast<unsigned long>(-1);
   }
 
   void
@@ -197,8 +204,8 @@ namespace fdem
         const std::uint64_t g = tris[cands[q].second].group;
         if (i == last_i && g == last_g)
           continue;
-        last_i = i;
-        last_g = g;
+        last_i        = i;
+        last_g        = g;
         const auto &c = tris[i];
         const Key   key{c.owner, c.cell, g};
         keys.push_back(key);
@@ -515,9 +522,8 @@ namespace fdem
         }
     };
     // for_range hands the whole range to one call on one thread.
-    keys_per_chunk = one_chunk ?
-                       std::max<std::size_t>(keys.size(), 1) :
-                       parallel::contact_chunk_size;
+    keys_per_chunk = one_chunk ? std::max<std::size_t>(keys.size(), 1) :
+                                 parallel::contact_chunk_size;
     parallel::for_range(keys.size(), contacts, parallel::contact_chunk_size);
 
     walls_.clear_step();
@@ -556,9 +562,9 @@ namespace fdem
             const Pending *p = pending_of(k);
             if (!p || !(p->normal > 0))
               continue;
-            const Pending &pd = *p;
-            const auto &tc  = tris[key_tri[k]];
-            const Law  &law = laws[tc.owner * n_owners + pd.other];
+            const Pending &pd  = *p;
+            const auto    &tc  = tris[key_tri[k]];
+            const Law     &law = laws[tc.owner * n_owners + pd.other];
             RigidBodyContactDamping::Contact c;
             c.node_c  = tc.point[0];
             c.node_t  = pd.node_t;
@@ -599,8 +605,8 @@ namespace fdem
     // what friction (or the joint) dissipated.
     for (unsigned int k = 0; k < keys.size(); ++k)
       {
-        History     &h  = history[k];
-        const double E0 = h.k > 0 ? 0.5 * h.T * h.T / h.k : 0.;
+        History       &h  = history[k];
+        const double   E0 = h.k > 0 ? 0.5 * h.T * h.T / h.k : 0.;
         const Pending *pd = pending_of(k);
         if (!pd)
           {

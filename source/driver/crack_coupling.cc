@@ -50,7 +50,7 @@ namespace fdem
         faces[loc.body].emplace_back(loc.cell_b, loc.face_b);
       }
     for (const auto &b : bodies)
-      if (b->discontinuous && !faces[b->index].empty())
+      if (b->fracturable && !faces[b->index].empty())
         contact.search().open_faces(b->index,
                                     faces[b->index],
                                     contact_groups(

@@ -49,7 +49,7 @@ namespace fdem
         m.integrator.compute_forces(st, 0);
       };
       for (const auto &b : m.bodies)
-        if (!b->discontinuous)
+        if (!b->fracturable)
           {
             // A signal stops the solve at its next Newton iteration.
             const auto checked_forces = [&](NodalState &st) {

@@ -96,7 +96,7 @@ namespace fdem
           for (unsigned int k = 0; k < b->n_nodes; ++k)
             mass += m.s.mass[b->first_node + k];
           body_masses.push_back(mass);
-          fracturable.push_back(b->discontinuous);
+          fracturable.push_back(b->fracturable);
         }
       fragment_log =
         std::make_unique<FragmentLog>(dir + "/fragments.csv", resumed);

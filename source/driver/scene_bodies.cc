@@ -227,7 +227,7 @@ namespace fdem
     for (const auto &b : bodies)
       {
         continuum.add_body(*b, s.mass);
-        if (b->discontinuous)
+        if (b->fracturable)
           try
             {
               interfaces.add_body(*b);

@@ -44,10 +44,10 @@ namespace fdem
     // per block, and the blocks touch each other through contact.
     for (const auto &b : bodies)
       cs.add_body(*b,
-                  b->discontinuous ?
+                  b->fracturable ?
                     contact_groups(fragments.cell_fragments(b->index)) :
                     std::vector<unsigned int>(),
-                  b->discontinuous);
+                  b->fracturable);
 
     // Mean and largest free edge of the bodies' surfaces.
     double       sum = 0, longest = 0;

@@ -214,7 +214,7 @@ namespace fdem
       if (body.simplex)
         {
           const dealii::FE_SimplexP<2> p1(1);
-          if (body.discontinuous)
+          if (body.fracturable)
             fe =
               std::make_unique<dealii::FESystem<2>>(dealii::FE_SimplexDGP<2>(1),
                                                     2);
@@ -282,8 +282,8 @@ namespace fdem
                          " mixes triangles and quadrilaterals; a body has "
                          "one kind of cell");
     simplex       = (nv == 3);
-    discontinuous = (parameters.kind == BodyParameters::Kind::fracturable);
-    if (discontinuous && !simplex)
+    fracturable = (parameters.kind == BodyParameters::Kind::fracturable);
+    if (fracturable && !simplex)
       throw InputError(where +
                        " is fracturable but meshed with quadrilaterals; "
                        "fracturable bodies need triangles");

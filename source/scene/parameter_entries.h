@@ -7,6 +7,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <fdem/base/errors.h>
 #include <fdem/scene/parameters.h>
 
 #include <array>
@@ -37,6 +38,41 @@ namespace fdem
   }
 
   const dealii::Patterns::List two_doubles(Double(), 2, 2);
+
+  // A selection entry and the enum it reads into, from one table of
+  // (name, value): the pattern is made from the table and the value read
+  // through it, so that a new choice is one row (no pattern string and
+  // parse chain to keep in step with the enum).
+  template <typename E>
+  struct Choice
+  {
+    const char *name;
+    E           value;
+  };
+
+  template <typename E, std::size_t N>
+  Selection
+  selection_of(const Choice<E> (&table)[N])
+  {
+    std::string names;
+    for (const auto &c : table)
+      names += (names.empty() ? "" : "|") + std::string(c.name);
+    return Selection(names);
+  }
+
+  // The value of a selection entry declared with selection_of(table).
+  template <typename E, std::size_t N>
+  E
+  get_choice(ParameterHandler  &prm,
+             const std::string &entry,
+             const Choice<E> (&table)[N])
+  {
+    const std::string v = prm.get(entry);
+    for (const auto &c : table)
+      if (v == c.name)
+        return c.value;
+    throw InputError("'" + entry + "' = '" + v + "' is not one of its choices");
+  }
 
   // "x, y; x, y; ...": any number of points.
   const dealii::Patterns::List

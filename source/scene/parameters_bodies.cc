@@ -9,6 +9,29 @@
 
 namespace fdem
 {
+  namespace
+  {
+    // The choices of the selection entries of this file (one table each:
+    // parameter_entries.h, selection_of and get_choice).
+    constexpr Choice<FractureParameters::Model> fracture_models[] = {
+      {"unbreakable", FractureParameters::Model::unbreakable},
+      {"munjiza", FractureParameters::Model::munjiza}};
+    constexpr Choice<FractureParameters::Scatter> strength_scatters[] = {
+      {"none", FractureParameters::Scatter::none},
+      {"weibull", FractureParameters::Scatter::weibull},
+      {"normal", FractureParameters::Scatter::normal}};
+    constexpr Choice<BodyParameters::Kind> body_kinds[] = {
+      {"elastic", BodyParameters::Kind::elastic},
+      {"fracturable", BodyParameters::Kind::fracturable}};
+    constexpr Choice<BoundaryParameters::Type> boundary_types[] = {
+      {"free", BoundaryParameters::Type::free},
+      {"fixed", BoundaryParameters::Type::fixed},
+      {"roller", BoundaryParameters::Type::roller},
+      {"velocity", BoundaryParameters::Type::velocity},
+      {"absorbing", BoundaryParameters::Type::absorbing},
+      {"tied", BoundaryParameters::Type::tied}};
+  } // namespace
+
   double
   MaterialParameters::lame_lambda() const
   {
@@ -40,7 +63,7 @@ namespace fdem
     prm.enter_subsection("Fracture");
     prm.declare_entry("Model",
                       "unbreakable",
-                      Selection("unbreakable|munjiza"),
+                      selection_of(fracture_models),
                       "Fracturable bodies: law of the cohesive interfaces on "
                       "the interior edges. unbreakable: intact penalty bonds "
                       "that never break; munjiza: combined single and "
@@ -81,7 +104,7 @@ namespace fdem
                       "penalty p_n = (Bond penalty factor) E / h [-].");
     prm.declare_entry("Strength scatter",
                       "none",
-                      Selection("none|weibull|normal"),
+                      selection_of(strength_scatters),
                       "Heterogeneity: each interface's f_t and c are "
                       "multiplied by one random factor of mean 1, drawn "
                       "from a Weibull distribution of the modulus below or a "
@@ -109,18 +132,15 @@ namespace fdem
   FractureParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Fracture");
-    model = prm.get("Model") == "munjiza" ? Model::munjiza : Model::unbreakable;
+    model                    = get_choice(prm, "Model", fracture_models);
     tensile_strength         = prm.get_double("Tensile strength");
     cohesion                 = prm.get_double("Cohesion");
     friction_angle           = prm.get_double("Friction angle");
     mode_I_energy            = prm.get_double("Mode I fracture energy");
     mode_II_energy           = prm.get_double("Mode II fracture energy");
     tangential_penalty_ratio = prm.get_double("Tangential penalty ratio");
-    const std::string sc     = prm.get("Strength scatter");
-    scatter                  = sc == "weibull" ? Scatter::weibull :
-                               sc == "normal"  ? Scatter::normal :
-                                                 Scatter::none;
-    weibull_modulus          = prm.get_double("Weibull modulus");
+    scatter         = get_choice(prm, "Strength scatter", strength_scatters);
+    weibull_modulus = prm.get_double("Weibull modulus");
     coefficient_of_variation = prm.get_double("Coefficient of variation");
     seed                     = prm.get_integer("Random seed");
     prm.leave_subsection();
@@ -133,7 +153,7 @@ namespace fdem
   {
     prm.declare_entry("Kind",
                       "elastic",
-                      Selection("elastic|fracturable"),
+                      selection_of(body_kinds),
                       "elastic: shared nodes (triangles or quads), cannot "
                       "break; fracturable: every triangle has its own nodes "
                       "and every interior edge is a cohesive interface.");
@@ -195,8 +215,8 @@ namespace fdem
   void
   BodyParameters::parse(ParameterHandler &prm, const std::string &body_name)
   {
-    name = body_name;
-    kind = prm.get("Kind") == "fracturable" ? Kind::fracturable : Kind::elastic;
+    name                    = body_name;
+    kind                    = get_choice(prm, "Kind", body_kinds);
     material.density        = prm.get_double("Density");
     material.youngs_modulus = prm.get_double("Young modulus");
     material.poisson_ratio  = prm.get_double("Poisson ratio");
@@ -236,7 +256,7 @@ namespace fdem
   {
     prm.declare_entry("Type",
                       "free",
-                      Selection("free|fixed|roller|velocity|absorbing|tied"),
+                      selection_of(boundary_types),
                       "free: no condition; fixed: both displacement "
                       "components held; roller: the normal component held; "
                       "velocity: the components chosen below follow the "
@@ -285,26 +305,20 @@ namespace fdem
   BoundaryParameters::parse(ParameterHandler  &prm,
                             const std::string &boundary_name)
   {
-    name                = boundary_name;
-    const std::string t = prm.get("Type");
-    type                = t == "fixed"     ? Type::fixed :
-                          t == "roller"    ? Type::roller :
-                          t == "velocity"  ? Type::velocity :
-                          t == "absorbing" ? Type::absorbing :
-                          t == "tied"      ? Type::tied :
-                                             Type::free;
-    velocity_x          = prm.get("Velocity x");
-    velocity_y          = prm.get("Velocity y");
-    constrain_x         = prm.get_bool("Constrain x");
-    constrain_y         = prm.get_bool("Constrain y");
-    static_reactions    = prm.get_bool("Static reactions");
+    name             = boundary_name;
+    type             = get_choice(prm, "Type", boundary_types);
+    velocity_x       = prm.get("Velocity x");
+    velocity_y       = prm.get("Velocity y");
+    constrain_x      = prm.get_bool("Constrain x");
+    constrain_y      = prm.get_bool("Constrain y");
+    static_reactions = prm.get_bool("Static reactions");
     parse_ground_motion(prm, ground_motion);
     const std::string where = "subsection 'Boundary " + boundary_name + "': ";
     for (unsigned int d = 0; d < 2; ++d)
       if (ground_motion[d].given && type != Type::velocity &&
           type != Type::absorbing)
         throw InputError(where + "a 'Ground motion' is given, but Type is " +
-                         t +
+                         prm.get("Type") +
                          ": expected Type velocity (prescribed motion) "
                          "or absorbing (incident wave)");
     if (type == Type::velocity)

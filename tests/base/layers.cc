@@ -16,13 +16,13 @@ int
 main()
 {
   const std::vector<std::string>      order = {"base",
+                                               "core",
                                                "scene",
                                                "analysis",
                                                "fe",
                                                "boundary",
                                                "discrete",
                                                "io",
-                                               "core",
                                                "driver",
                                                "study"};
   std::map<std::string, unsigned int> level;

@@ -1,6 +1,7 @@
 #ifndef fdem_boundary_kinematic_constraints_h
 #define fdem_boundary_kinematic_constraints_h
 
+#include <fdem/base/motion_constraints.h>
 #include <fdem/base/nodal_state.h>
 #include <fdem/scene/time_history.h>
 
@@ -20,7 +21,7 @@ namespace fdem
   // rigid base motion. Applied to the half-step velocities of
   // the central difference scheme after each update; the reaction forces'
   // work is accumulated for the energy balance.
-  class KinematicConstraints
+  class KinematicConstraints : public MotionConstraints
   {
   public:
     KinematicConstraints();
@@ -59,7 +60,7 @@ namespace fdem
 
     // Number of tie groups.
     unsigned int
-    n_ties() const;
+    n_ties() const override;
 
     // While at rest, prescribed velocity components are held at zero (the
     // seismic input is off): used to settle a model before time zero.
@@ -71,13 +72,13 @@ namespace fdem
 
     // Remembers the velocities of the constrained nodes before an update.
     void
-    save_velocities(const NodalState &s);
+    save_velocities(const NodalState &s) override;
 
     // Replaces the constrained velocity components by their prescribed
     // values at time t (the half step) and adds the reaction work done over
     // the step since save_velocities().
     void
-    apply(NodalState &s, double t);
+    apply(NodalState &s, double t) override;
 
     // Zeroes the constrained components of a nodal vector (forces or
     // displacement increments); ties are left alone (each body's own
@@ -90,7 +91,7 @@ namespace fdem
     // ties follow their constrained member (a displacement direction of
     // the whole scene, or its unbalanced forces).
     void
-    project(std::vector<double> &ux, std::vector<double> &uy) const;
+    project(std::vector<double> &ux, std::vector<double> &uy) const override;
 
     // Work done by the reactions so far [J/m].
     double
@@ -145,7 +146,7 @@ namespace fdem
     void
     share_tie_forces(const NodalState    &s,
                      std::vector<double> &fx,
-                     std::vector<double> &fy) const;
+                     std::vector<double> &fy) const override;
 
     // Removes the constraints of the given nodes (ties stay).
     void

@@ -2,13 +2,12 @@
 #define fdem_core_central_difference_h
 
 #include <fdem/base/force_contributor.h>
+#include <fdem/base/motion_constraints.h>
 
 #include <vector>
 
 namespace fdem
 {
-  class KinematicConstraints;
-
   // Explicit central difference (leap-frog) with lumped mass:
   //   v(n+1/2) = v(n-1/2) + dt M^-1 f(n),  x(n+1) = x(n) + dt v(n+1/2),
   // with prescribed motion applied to v(n+1/2). Nodal viscous damping C
@@ -21,7 +20,7 @@ namespace fdem
   {
   public:
     std::vector<ForceContributor *> contributors;
-    KinematicConstraints           *constraints = nullptr;
+    MotionConstraints              *constraints = nullptr;
     // Local non-viscous damping coefficient (Cundall): f -= alpha |f|
     // sign(v); used by dynamic relaxation only.
     double local_damping = 0;

@@ -187,6 +187,17 @@ namespace fdem
     // (then the list is rebuilt).
     bool
     insert_changes(const NodalState &s, bool &changed);
+    // The boxes and bins of the triangles added since the last rebuild or
+    // insertion; false if one does not fit the bins.
+    bool
+    bin_new_triangles(const NodalState &s);
+    // The pairs that the changed triangles C (marked in mark; those from
+    // n_old on are new) make and the list does not hold, into extra.
+    void
+    new_pairs(const std::vector<unsigned int>                    &C,
+              const std::vector<char>                            &mark,
+              std::size_t                                         n_old,
+              std::vector<std::pair<unsigned int, unsigned int>> &extra) const;
     // The bins from the boxes of the binned triangles (after a restart),
     // and the watched node of each node.
     void
@@ -257,7 +268,7 @@ namespace fdem
     std::vector<unsigned int>  head, next, bin_of;
     std::vector<double>        box;
     std::vector<std::uint64_t> listed_group;
-    unsigned int               n_binned = 0;
+    unsigned int               n_binned   = 0;
     bool                       bins_valid = false;
     double                     bin_x0 = 0, bin_y0 = 0, bin_h = 0;
     unsigned int               bin_nx = 0, bin_ny = 0;

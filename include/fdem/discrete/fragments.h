@@ -77,7 +77,7 @@ namespace fdem
     std::vector<unsigned int>                           first_cell;
     std::vector<std::vector<std::vector<unsigned int>>> body_cell_nodes;
     std::vector<unsigned int>                           body_first_node;
-    std::vector<bool>                                   body_discontinuous;
+    std::vector<bool>                                   body_fracturable;
     unsigned int                                        n_nodes = 0;
 
     std::vector<std::vector<unsigned int>> cell_fragment;

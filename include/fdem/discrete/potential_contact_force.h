@@ -258,6 +258,11 @@ namespace fdem
 
     void
     prepare_triangles(const NodalState &s);
+    // The joint points of the contact triangles (prepare_triangles()):
+    // those of the joints' first owners on the joints' edges, keeping the
+    // slip of a point that was one before.
+    void
+    map_joint_points(const NodalState &s);
     void
     rebuild_keys();
 
@@ -276,8 +281,8 @@ namespace fdem
     std::vector<int>    tri_joint_point;
     // The free edges each triangle's length and height were computed for.
     std::vector<unsigned char> prepared_edges;
-    unsigned long       prepared_for = static_cast<unsigned long>(-1);
-    unsigned long       keys_for     = static_cast<unsigned long>(-1);
+    unsigned long              prepared_for = static_cast<unsigned long>(-1);
+    unsigned long              keys_for     = static_cast<unsigned long>(-1);
 
     // Contacts: runs of candidates with the same first triangle and group.
     std::vector<Key>          keys;

@@ -35,8 +35,10 @@ namespace fdem
 
     const BodyParameters &parameters;
     const unsigned int    index;
-    bool                  simplex;       // triangles (else quadrilaterals)
-    bool                  discontinuous; // element-wise nodes
+    bool                  simplex; // triangles (else quadrilaterals)
+    // Kind::fracturable: element-wise (DG) nodes, the interior edges
+    // cohesive interfaces that can break.
+    bool fracturable;
 
     dealii::Triangulation<2>                  triangulation;
     std::unique_ptr<dealii::FiniteElement<2>> fe;
