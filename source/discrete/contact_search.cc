@@ -218,14 +218,8 @@ namespace fdem
   } // namespace
 
   void
-  ContactSearch::rebuild(const NodalState &s)
+  ContactSearch::watch_from(const NodalState &s)
   {
-    ++rebuilds;
-    dirty                = false;
-    const std::size_t nt = triangles_.size();
-    candidates_.clear();
-
-    // Nodes whose motion is watched.
     watched_nodes(triangles_, n_nodes, moving, watch_slot);
     x_built.resize(moving.size());
     y_built.resize(moving.size());
@@ -234,11 +228,22 @@ namespace fdem
         x_built[k] = s.x[moving[k]];
         y_built[k] = s.y[moving[k]];
       }
-    n_binned   = nt;
+    n_binned   = triangles_.size();
     bins_valid = false;
-    listed_group.resize(nt);
-    for (std::size_t i = 0; i < nt; ++i)
+    listed_group.resize(n_binned);
+    for (std::size_t i = 0; i < n_binned; ++i)
       listed_group[i] = triangles_[i].group;
+  }
+
+  void
+  ContactSearch::rebuild(const NodalState &s)
+  {
+    ++rebuilds;
+    dirty                = false;
+    const std::size_t nt = triangles_.size();
+    candidates_.clear();
+
+    watch_from(s);
     box.resize(4 * nt);
     if (nt < 2)
       return;

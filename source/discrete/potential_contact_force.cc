@@ -48,182 +48,6 @@ namespace fdem
     return joints.size() - 1;
   }
 
-  void
-  PotentialContactForce::prepare_triangles(const NodalState &s)
-  {
-    if (prepared_for == search_.version())
-      return;
-    // A loaded checkpoint or new joints: everything again.
-    if (prepared_for == static_cast<unsigned long>(-1))
-      prepared_edges.clear();
-    prepared_for     = search_.version();
-    const auto &tris = search_.triangles();
-    const auto  nt   = tris.size();
-    // The length and height of a triangle change only with its free edges
-    // (crack faces opened on it) or when it is new: after a step in which
-    // interfaces broke, only those are computed again.
-    const std::size_t n_prepared =
-      std::min<std::size_t>(prepared_edges.size(), nt);
-    tri_length.resize(nt, 0);
-    tri_height.resize(nt, 0);
-    prepared_edges.resize(nt);
-    for (std::size_t i = 0; i < nt; ++i)
-      {
-        const auto &t = tris[i];
-        if (i < n_prepared && prepared_edges[i] == t.free_edges)
-          continue;
-        prepared_edges[i] = t.free_edges;
-        double L[3];
-        double X[3][2];
-        for (unsigned int e = 0; e < 3; ++e)
-          {
-            const unsigned int p = t.point[e];
-            X[e][0]              = search_.reference_px(s, p);
-            X[e][1]              = search_.reference_py(s, p);
-          }
-        double longest = 0, free_length = 0;
-        for (unsigned int e = 0; e < 3; ++e)
-          {
-            L[e]    = std::hypot(X[(e + 1) % 3][0] - X[e][0],
-                              X[(e + 1) % 3][1] - X[e][1]);
-            longest = std::max(longest, L[e]);
-            if (t.free_edges & (1u << e))
-              free_length += L[e];
-          }
-        tri_length[i] = free_length > 0 ? free_length : longest;
-        tri_height[i] = cross(X[0], X[1], X[2]) / longest;
-      }
-    tri_joint_point.assign(nt, -1);
-    keys_for = static_cast<unsigned long>(-1);
-    if (!joints.empty() || !joint_points_.empty())
-      map_joint_points(s);
-  }
-
-  void
-  PotentialContactForce::map_joint_points(const NodalState &s)
-  {
-    const auto &tris = search_.triangles();
-    const auto  nt   = tris.size();
-    std::map<std::pair<unsigned int, unsigned int>, unsigned int> old;
-    for (unsigned int k = 0; k < joint_points_.size(); ++k)
-      old[{joint_points_[k].owner, joint_points_[k].cell}] = k;
-    std::vector<JointPoint> kept;
-    // A joint line drawn on the side of the second owner only (its points
-    // are not the first owner's): the joint points are then all free edges
-    // of the first owner that touch the second.
-    std::vector<bool> use_edges(joints.size(), false);
-    for (unsigned int j = 0; j < joints.size(); ++j)
-      for (const auto &[a, b] : joints[j].edges)
-        if (a < s.n_nodes() && b < s.n_nodes() &&
-            s.body[a] == joints[j].owner_a && s.body[b] == joints[j].owner_a)
-          use_edges[j] = true;
-    for (std::size_t i = 0; i < nt; ++i)
-      {
-        const auto &t = tris[i];
-        double      L[3];
-        double      X[3][2];
-        for (unsigned int e = 0; e < 3; ++e)
-          {
-            const unsigned int p = t.point[e];
-            X[e][0]              = search_.reference_px(s, p);
-            X[e][1]              = search_.reference_py(s, p);
-          }
-        for (unsigned int e = 0; e < 3; ++e)
-          L[e] = std::hypot(X[(e + 1) % 3][0] - X[e][0],
-                            X[(e + 1) % 3][1] - X[e][1]);
-        for (unsigned int j = 0; j < joints.size(); ++j)
-          {
-            const auto &J = joints[j];
-            if (t.rigid || t.owner != J.owner_a || !t.free_edges)
-              continue;
-            double       length = 0;
-            unsigned int ea = 0, eb = 0;
-            for (unsigned int e = 0; e < 3; ++e)
-              {
-                if (!(t.free_edges & (1u << e)))
-                  continue;
-                const unsigned int a = t.point[e], b = t.point[(e + 1) % 3];
-                if (!use_edges[j] || J.edges.count({a, b}) ||
-                    J.edges.count({b, a}))
-                  {
-                    if (length == 0)
-                      {
-                        ea = a;
-                        eb = b;
-                      }
-                    length += L[e];
-                  }
-              }
-            if (length == 0)
-              continue;
-            JointPoint jp;
-            const auto it = old.find({t.owner, t.cell});
-            if (it != old.end())
-              jp = joint_points_[it->second];
-            jp.joint           = j;
-            jp.owner           = t.owner;
-            jp.cell            = t.cell;
-            jp.a               = ea;
-            jp.b               = eb;
-            jp.length          = length;
-            tri_joint_point[i] = kept.size();
-            kept.push_back(jp);
-            break;
-          }
-      }
-    joint_points_ = std::move(kept);
-  }
-
-  void
-  PotentialContactForce::rebuild_keys()
-  {
-    keys_for          = search_.n_rebuilds();
-    const auto &tris  = search_.triangles();
-    const auto &cands = search_.candidates();
-    // The histories carry over by key: contactor triangle and group of the
-    // other. Triangles keep their index for good (crack faces are
-    // appended, a restart restores the order), and both the old and the
-    // new keys come sorted by (triangle, group): a merge.
-    std::vector<Key>          old_keys    = std::move(keys);
-    std::vector<unsigned int> old_tri     = std::move(key_tri);
-    std::vector<History>      old_history = std::move(history);
-    keys.clear();
-    key_tri.clear();
-    key_begin.clear();
-    history.clear();
-    keys.reserve(cands.size());
-    key_tri.reserve(cands.size());
-    key_begin.reserve(cands.size() + 1);
-    history.reserve(cands.size());
-    std::size_t   o      = 0; // merge position in the old keys
-    unsigned int  last_i = std::numeric_limits<unsigned int>::max();
-    std::uint64_t last_g = 0;
-    for (unsigned int q = 0; q < cands.size(); ++q)
-      {
-        const unsigned int  i = cands[q].first;
-        const std::uint64_t g = tris[cands[q].second].group;
-        if (i == last_i && g == last_g)
-          continue;
-        last_i        = i;
-        last_g        = g;
-        const auto &c = tris[i];
-        const Key   key{c.owner, c.cell, g};
-        keys.push_back(key);
-        key_tri.push_back(i);
-        key_begin.push_back(q);
-        while (o < old_keys.size() &&
-               (old_tri[o] < i ||
-                (old_tri[o] == i && old_keys[o].group < key.group)))
-          ++o;
-        history.push_back(o < old_keys.size() && old_tri[o] == i &&
-                              old_keys[o].group == key.group ?
-                            old_history[o] :
-                            History());
-      }
-    key_begin.push_back(cands.size());
-    key_slot.assign(keys.size(), -1);
-  }
-
   // Long on purpose: the hot loop kept in one piece for the compiler.
   void
   PotentialContactForce::add_forces(NodalState &s, const double dt)
@@ -429,8 +253,7 @@ namespace fdem
               out.overlap.x     = (X[0][0] + X[1][0] + X[2][0]) / 3;
               out.overlap.y     = (X[0][1] + X[1][1] + X[2][1]) / 3;
             }
-          const double scale =
-            impact_unloading_factor(a, old.a_max, law.exponent);
+          const double scale  = law.normal_factor(a, old.a_max);
           const double normal = scale * Nn;
           pd.normal           = normal;
 
@@ -447,9 +270,8 @@ namespace fdem
             }
           else
             {
-              kt = law.tangential_ratio * 3 * law.penalty * tri_length[ci] /
-                   tri_height[ci];
-              Tmax = law.tan_friction * normal;
+              kt   = law.stick_stiffness(tri_length[ci], tri_height[ci]);
+              Tmax = law.tangential_cap(normal);
             }
           const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
           const auto   sp = TangentialSpring::update(

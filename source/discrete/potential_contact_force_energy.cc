@@ -132,7 +132,7 @@ namespace fdem
   }
 
   void
-  PotentialContactForce::probes(
+  PotentialContactForce::joint_values(
     const NodalState &,
     std::vector<std::pair<std::string, double>> &out) const
   {

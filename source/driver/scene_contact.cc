@@ -161,15 +161,8 @@ namespace fdem
     for (unsigned int a = 0; a < n_owners; ++a)
       for (unsigned int b = a; b < n_owners; ++b)
         {
-          const auto                &lp = cp.law(names[a], names[b]);
-          PotentialContactForce::Law law;
-          law.penalty            = lp.penalty_factor * std::max(E[a], E[b]);
-          law.tan_friction       = std::tan(lp.friction_angle * M_PI / 180);
-          law.exponent           = lp.unloading_exponent;
-          law.tangential_ratio   = lp.tangential_ratio;
-          law.restitution        = lp.restitution;
-          law.tangential_damping = lp.tangential_damping_ratio;
-          contact.set_law(a, b, law);
+          contact.set_law(
+            a, b, ContactLaw::from(cp.law(names[a], names[b]), E[a], E[b]));
         }
     for (const auto &p : cp.pairs)
       for (const auto &nm : {p.first, p.second})

@@ -80,7 +80,7 @@ namespace fdem
   {
     std::vector<std::pair<std::string, double>> out;
     for (const auto *c : impl->integrator.contributors)
-      c->probes(impl->s, out);
+      c->joint_values(impl->s, out);
     return out;
   }
 

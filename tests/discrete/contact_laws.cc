@@ -1,7 +1,8 @@
 // The contact laws on their own (discrete/contact_laws.h): the Coulomb
 // stick spring with its return mapping (elastic step, slip at the cap,
 // rescaling at a new stiffness, no cap while held) and the unloading
-// factor of the impact law of Lisjak & Grasselli (2010).
+// factor of the impact law of Lisjak & Grasselli (2010); the law built
+// from a scene's parameters (ContactLaw::from) and what the kernel asks it.
 #include <fdem/discrete/contact_laws.h>
 
 #include "../tests.h"
@@ -44,4 +45,21 @@ main()
                  fdem::impact_unloading_factor(0.5, 1, 1) == 1);
   log.check_true("impact law: loading beyond the largest overlap is elastic",
                  fdem::impact_unloading_factor(1.2, 1, 3) == 1);
+
+  // The law built from a scene's parameters, as the kernel asks it.
+  fdem::ContactLawParameters lp{};
+  lp.penalty_factor     = 2;
+  lp.friction_angle     = 30;
+  lp.unloading_exponent = 7;
+  lp.tangential_ratio   = 0.5;
+  const auto law        = fdem::ContactLaw::from(lp, 1e9, 4e9);
+  log.check_true("law: the penalty scales with the stiffer owner (8e9 Pa)",
+                 near(law.penalty, 8e9));
+  log.check_true("law: the Coulomb cap at N = 3 N/m is tan 30 deg N",
+                 near(law.tangential_cap(3), 3 * std::tan(M_PI / 6)));
+  log.check_true("law: the stick stiffness of L = 1 m, h = 0.5 m is "
+                 "0.5 x 3 p L / h = 2.4e10 N/m^2",
+                 near(law.stick_stiffness(1, 0.5), 2.4e10));
+  log.check_true("law: its unloading factor is the impact law's with B = 7",
+                 near(law.normal_factor(0.5, 1), std::pow(0.5, 6)));
 }

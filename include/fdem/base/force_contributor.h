@@ -110,11 +110,13 @@ namespace fdem
       return 0.;
     }
 
-    // Appends named scalars to report over time (a CSV column each), e.g.
-    // the slip of a joint.
+    // Appends the named values of this effect's joints (slip, stresses of
+    // each joint), a column each of joints.csv (Simulation::joint_values()).
+    // Not the 'Probes' points of a scene (their velocities go to
+    // probes.csv) nor series() (columns of energy.csv).
     virtual void
-    probes(const NodalState &,
-           std::vector<std::pair<std::string, double>> &) const
+    joint_values(const NodalState &,
+                 std::vector<std::pair<std::string, double>> &) const
     {
     }
 

@@ -1,16 +1,24 @@
 #ifndef fdem_discrete_contact_laws_h
 #define fdem_discrete_contact_laws_h
 
+#include <fdem/scene/contact_parameters.h>
+
 #include <algorithm>
 #include <cmath>
 
 namespace fdem
 {
-  // The parameters of the contact between two owners (bodies, walls):
-  // the normal penalty p, Coulomb's tan(phi), the impact law's unloading
-  // exponent B, the stick spring's stiffness as a ratio of the normal
-  // one, and the restitution and tangential damping of the bodies' rigid
-  // motion (RigidBodyContactDamping).
+  inline double
+  impact_unloading_factor(double a, double a_max, double exponent);
+
+  // The contact law between two owners (bodies, walls), as the kernel
+  // (PotentialContactForce::add_forces) uses it: the normal penalty p,
+  // Coulomb's tan(phi), the impact law's unloading exponent B, the stick
+  // spring's stiffness as a ratio of the normal one, and the restitution
+  // and tangential damping of the bodies' rigid motion
+  // (RigidBodyContactDamping). A new law, or a new parameter of this one,
+  // is a change here and in its parameters (scene/contact_parameters.h,
+  // .cc): the kernel asks the law, and the scene builds it with from().
   struct ContactLaw
   {
     double penalty            = 1e9; // p [Pa]
@@ -19,6 +27,42 @@ namespace fdem
     double tangential_ratio   = 1;
     double restitution        = 1;
     double tangential_damping = 0;
+
+    // The law of a scene's parameters between owners of Young's moduli
+    // E_a and E_b (the penalty scales with the stiffer).
+    static ContactLaw
+    from(const ContactLawParameters &lp, const double E_a, const double E_b)
+    {
+      ContactLaw law;
+      law.penalty            = lp.penalty_factor * std::max(E_a, E_b);
+      law.tan_friction       = std::tan(lp.friction_angle * M_PI / 180);
+      law.exponent           = lp.unloading_exponent;
+      law.tangential_ratio   = lp.tangential_ratio;
+      law.restitution        = lp.restitution;
+      law.tangential_damping = lp.tangential_damping_ratio;
+      return law;
+    }
+    // The factor on the normal force p a of a contact at normalised
+    // overlap a whose largest was a_max (the impact law, below).
+    double
+    normal_factor(const double a, const double a_max) const
+    {
+      return impact_unloading_factor(a, a_max, exponent);
+    }
+    // The cap of the tangential force at normal force N (Coulomb).
+    double
+    tangential_cap(const double N) const
+    {
+      return tan_friction * N;
+    }
+    // The stick spring's stiffness [N/m^2] of a contactor triangle of
+    // contact length L and height h: the ratio times the stiffness 3 p L / h
+    // of the normal potential across the triangle.
+    double
+    stick_stiffness(const double L, const double h) const
+    {
+      return tangential_ratio * 3 * penalty * L / h;
+    }
   };
 
   // The dissipative impact law of Lisjak & Grasselli (2010) on the

@@ -182,6 +182,10 @@ namespace fdem
   private:
     void
     rebuild(const NodalState &s);
+    // The nodes of the contact triangles watched from their positions now,
+    // every triangle listed with its group now (a rebuild's start).
+    void
+    watch_from(const NodalState &s);
     // The pairs of new and regrouped triangles into the list (update());
     // false if the bins of the last rebuild cannot hold a new triangle
     // (then the list is rebuilt).

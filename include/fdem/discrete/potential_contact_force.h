@@ -117,8 +117,9 @@ namespace fdem
     eigenvalue_bound(const NodalState &s) const override;
 
     void
-    probes(const NodalState                            &s,
-           std::vector<std::pair<std::string, double>> &out) const override;
+    joint_values(
+      const NodalState                            &s,
+      std::vector<std::pair<std::string, double>> &out) const override;
 
     // The search (triangles, candidates), the contact keys and histories,
     // the joint points and bonds, the dissipated energies.

@@ -114,7 +114,8 @@ namespace fdem
     reset_energy_balance();
 
     // The contributors' named values of their joints (slip and stresses
-    // of each joint, ForceContributor::probes()), as written to joints.csv.
+    // of each joint, ForceContributor::joint_values()), as written to
+    // joints.csv.
     // Not the 'Probes' points (their velocities go to probes.csv) nor the
     // contributors' series() (columns of energy.csv).
     std::vector<std::pair<std::string, double>>
