@@ -17,7 +17,10 @@ that time (e.g. while the energy balance still closes).
 
 prints per boulder (parent) the displacement of its largest fragment's
 centroid and its rotation between T0 and T1, whether it moved
-(displacement > 5 cm), how (sliding, sliding + rotation above 10 deg,
+(displacement > 5 cm against the support under it: the nearest point of
+the other bodies in the VTU snapshots nearest to T0 and T1, which on a
+compliant base move with the ground; against the fixed frame without
+snapshots), how (sliding, sliding + rotation above 10 deg,
 rolling above 90 deg) and whether it fell (its largest fragment ended past
 the toe, off the slope), and the counts of each.
 """
@@ -73,6 +76,50 @@ def largest_per_parent(rows):
     return best
 
 
+def support_displacement(run, t):
+    """The displacement field of the bodies the boulders rest on (every
+    body's snapshot but the boulders') in the VTU snapshot nearest to t:
+    (reference points, displacements), or None without snapshots or VTK.
+    On a compliant base the slope moves with the ground, and a boulder at
+    rest on it moves with it."""
+    import re
+    import xml.etree.ElementTree as ET
+    try:
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+    except ImportError:
+        return None
+    pvd = os.path.join(run, "solution.pvd")
+    if not os.path.exists(pvd):
+        return None
+    sets = [(float(d.get("timestep")), d.get("file"))
+            for d in ET.parse(pvd).getroot().iter("DataSet")]
+    if not sets:
+        return None
+    _, name = min(sets, key=lambda x: abs(x[0] - t))
+    index = re.search(r"-(\d+)\.pvtu$", name).group(1)
+    pts, disp = [], []
+    for f in sorted(os.listdir(run)):
+        m = re.match(r"solution-(.+)-" + index + r"\.vtu$", f)
+        if not m or m.group(1) == "boulders":
+            continue
+        r = vtk.vtkXMLUnstructuredGridReader()
+        r.SetFileName(os.path.join(run, f))
+        r.Update()
+        g = r.GetOutput()
+        u = g.GetPointData().GetArray("displacement")
+        if u is None:
+            continue
+        x = vtk_to_numpy(g.GetPoints().GetData())[:, :2]
+        d = vtk_to_numpy(u)[:, :2]
+        pts.append(x - d)
+        disp.append(d)
+    if not pts:
+        return None
+    import numpy as np
+    return np.concatenate(pts), np.concatenate(disp)
+
+
 def motion(run, t0, t1):
     by_time, times = read_trajectories(os.path.join(run, "trajectories.csv"))
     ta = min(times, key=lambda t: abs(t - t0))
@@ -90,15 +137,32 @@ def motion(run, t0, t1):
             for p, d in cur.items():
                 rot[p] += d["omega"] * (t - prev)
         prev = t
+    # A boulder moved if it moved more than 5 cm against the support under
+    # it (the nearest point of the other bodies to its centroid at t0),
+    # which moves with the ground on a compliant base; without snapshots,
+    # against the fixed frame.
+    sa, sb = support_displacement(run, ta), support_displacement(run, tb)
+    relative = sa is not None and sb is not None
     moved, fell, hows = [], [], defaultdict(int)
-    print("boulder  dx[m]    dy[m]    |d|[m]  rotation[deg]  pieces  moved  "
-          "fell  how")
+    print("boulder  dx[m]    dy[m]    |d|[m]  %s rotation[deg]  pieces  "
+          "moved  fell  how" % ("|d - support|[m]" if relative else ""))
     for p in sorted(a):
         if p not in b:
             continue
         dx = b[p]["cx"] - a[p]["cx"]
         dy = b[p]["cy"] - a[p]["cy"]
         dist = math.hypot(dx, dy)
+        rel = ""
+        if relative:
+            import numpy as np
+            c = np.array([a[p]["cx"], a[p]["cy"]])
+            ka = int(np.argmin(((sa[0] - c) ** 2).sum(axis=1)))
+            kb = int(np.argmin(((sb[0] - c) ** 2).sum(axis=1)))
+            du = sb[1][kb] - sa[1][ka]
+            dist_abs = dist
+            dist = math.hypot(dx - du[0], dy - du[1])
+            rel = "%16.3f " % dist
+            dist, dist_abs = dist, dist_abs
         th = math.degrees(rot[p])
         n = sum(1 for d in by_time[tb] if int(d["parent"]) == p)
         mv = dist > 0.05
@@ -112,9 +176,9 @@ def motion(run, t0, t1):
             hows[how] += 1
         if down:
             fell.append(p + 1)
-        print("%7d %8.3f %8.3f %8.3f %12.1f %7d  %5s  %4s  %s" %
-              (p + 1, dx, dy, dist, th, n, "yes" if mv else "no",
-               "yes" if down else "no", how))
+        print("%7d %8.3f %8.3f %8.3f %s%12.1f %7d  %5s  %4s  %s" %
+              (p + 1, dx, dy, math.hypot(dx, dy), rel, th, n,
+               "yes" if mv else "no", "yes" if down else "no", how))
     print("moved (%d of %d): %s" % (len(moved), len(a), " ".join(map(str, moved))))
     print("how: " + ", ".join("%s %d" % kv for kv in sorted(hows.items())))
     print("fell past the toe (%d of %d): %s" %
