@@ -36,6 +36,25 @@ namespace fdem
 
   namespace
   {
+    // A box (x min, x max, y min, y max) extended to hold (x, y), and
+    // grown by m on every side.
+    inline void
+    extend_box(double *b, const double x, const double y)
+    {
+      b[0] = std::min(b[0], x);
+      b[1] = std::max(b[1], x);
+      b[2] = std::min(b[2], y);
+      b[3] = std::max(b[3], y);
+    }
+    inline void
+    grow_box(double *b, const double m)
+    {
+      b[0] -= m;
+      b[1] += m;
+      b[2] -= m;
+      b[3] += m;
+    }
+
     // The nodes of the contact triangles, each once, in the order the
     // triangles first reach them (rigid points excluded).
     void
@@ -78,17 +97,8 @@ namespace fdem
           double       b[4] = {big, -big, big, -big};
           const auto  &t    = triangles[i];
           for (const unsigned int p : t.point)
-            {
-              const double x = search.px(s, p), y = search.py(s, p);
-              b[0] = std::min(b[0], x);
-              b[1] = std::max(b[1], x);
-              b[2] = std::min(b[2], y);
-              b[3] = std::max(b[3], y);
-            }
-          b[0] -= m;
-          b[1] += m;
-          b[2] -= m;
-          b[3] += m;
+            extend_box(b, search.px(s, p), search.py(s, p));
+          grow_box(b, m);
           std::copy(b, b + 4, box.begin() + 4 * i);
           D    = std::max({D, b[1] - b[0], b[3] - b[2]});
           xmin = std::min(xmin, b[0]);
@@ -352,15 +362,9 @@ namespace fdem
                 x = x_built[watch_slot[p]];
                 y = y_built[watch_slot[p]];
               }
-            b[0] = std::min(b[0], x);
-            b[1] = std::max(b[1], x);
-            b[2] = std::min(b[2], y);
-            b[3] = std::max(b[3], y);
+            extend_box(b, x, y);
           }
-        b[0] -= m;
-        b[1] += m;
-        b[2] -= m;
-        b[3] += m;
+        grow_box(b, m);
         const double fx = (0.5 * (b[0] + b[1]) - bin_x0) / bin_h;
         const double fy = (0.5 * (b[2] + b[3]) - bin_y0) / bin_h;
         if (!(b[1] - b[0] <= bin_h && b[3] - b[2] <= bin_h && fx >= 0 &&

@@ -14,6 +14,28 @@ namespace fdem
 {
   using contact_geometry::cross;
 
+  namespace
+  {
+    // The reference coordinates X of a contact triangle's points and the
+    // lengths L[e] of its edges (point[e], point[e + 1]).
+    void
+    reference_edges(const ContactSearch           &search,
+                    const NodalState              &s,
+                    const ContactSearch::Triangle &t,
+                    double                         X[3][2],
+                    double                         L[3])
+    {
+      for (unsigned int e = 0; e < 3; ++e)
+        {
+          X[e][0] = search.reference_px(s, t.point[e]);
+          X[e][1] = search.reference_py(s, t.point[e]);
+        }
+      for (unsigned int e = 0; e < 3; ++e)
+        L[e] =
+          std::hypot(X[(e + 1) % 3][0] - X[e][0], X[(e + 1) % 3][1] - X[e][1]);
+    }
+  } // namespace
+
   void
   PotentialContactForce::prepare_triangles(const NodalState &s)
   {
@@ -41,17 +63,10 @@ namespace fdem
         prepared_edges[i] = t.free_edges;
         double L[3];
         double X[3][2];
-        for (unsigned int e = 0; e < 3; ++e)
-          {
-            const unsigned int p = t.point[e];
-            X[e][0]              = search_.reference_px(s, p);
-            X[e][1]              = search_.reference_py(s, p);
-          }
+        reference_edges(search_, s, t, X, L);
         double longest = 0, free_length = 0;
         for (unsigned int e = 0; e < 3; ++e)
           {
-            L[e]    = std::hypot(X[(e + 1) % 3][0] - X[e][0],
-                              X[(e + 1) % 3][1] - X[e][1]);
             longest = std::max(longest, L[e]);
             if (t.free_edges & (1u << e))
               free_length += L[e];
@@ -88,15 +103,7 @@ namespace fdem
         const auto &t = tris[i];
         double      L[3];
         double      X[3][2];
-        for (unsigned int e = 0; e < 3; ++e)
-          {
-            const unsigned int p = t.point[e];
-            X[e][0]              = search_.reference_px(s, p);
-            X[e][1]              = search_.reference_py(s, p);
-          }
-        for (unsigned int e = 0; e < 3; ++e)
-          L[e] = std::hypot(X[(e + 1) % 3][0] - X[e][0],
-                            X[(e + 1) % 3][1] - X[e][1]);
+        reference_edges(search_, s, t, X, L);
         for (unsigned int j = 0; j < joints.size(); ++j)
           {
             const auto &J = joints[j];
