@@ -27,8 +27,12 @@ the toe, off the slope), and the counts of each.
 import csv
 import math
 import os
+import re
 import sys
+import xml.etree.ElementTree as ET
 from collections import defaultdict
+
+import numpy as np
 
 import matplotlib
 
@@ -82,8 +86,6 @@ def support_displacement(run, t):
     (reference points, displacements), or None without snapshots or VTK.
     On a compliant base the slope moves with the ground, and a boulder at
     rest on it moves with it."""
-    import re
-    import xml.etree.ElementTree as ET
     try:
         import vtk
         from vtk.util.numpy_support import vtk_to_numpy
@@ -116,7 +118,6 @@ def support_displacement(run, t):
         disp.append(d)
     if not pts:
         return None
-    import numpy as np
     return np.concatenate(pts), np.concatenate(disp)
 
 
@@ -154,15 +155,12 @@ def motion(run, t0, t1):
         dist = math.hypot(dx, dy)
         rel = ""
         if relative:
-            import numpy as np
             c = np.array([a[p]["cx"], a[p]["cy"]])
             ka = int(np.argmin(((sa[0] - c) ** 2).sum(axis=1)))
             kb = int(np.argmin(((sb[0] - c) ** 2).sum(axis=1)))
             du = sb[1][kb] - sa[1][ka]
-            dist_abs = dist
             dist = math.hypot(dx - du[0], dy - du[1])
             rel = "%16.3f " % dist
-            dist, dist_abs = dist, dist_abs
         th = math.degrees(rot[p])
         n = sum(1 for d in by_time[tb] if int(d["parent"]) == p)
         mv = dist > 0.05

@@ -238,8 +238,9 @@ namespace fdem
         x_built[k] = s.x[moving[k]];
         y_built[k] = s.y[moving[k]];
       }
-    n_binned   = triangles_.size();
-    bins_valid = false;
+    n_binned       = triangles_.size();
+    bins_valid     = false;
+    listed_version = version_;
     listed_group.resize(n_binned);
     for (std::size_t i = 0; i < n_binned; ++i)
       listed_group[i] = triangles_[i].group;
@@ -429,7 +430,12 @@ namespace fdem
   bool
   ContactSearch::insert_changes(const NodalState &s, bool &changed)
   {
-    changed              = false;
+    changed = false;
+    // Triangles and groups change only through open_faces() (add_triangles
+    // and set_n_nodes ask for a rebuild): without it, nothing to look at.
+    if (version_ == listed_version)
+      return true;
+    listed_version       = version_;
     const std::size_t nt = triangles_.size();
     // The triangles whose pairs are not listed as they are now: regrouped
     // ones (a cell on a new crack, the part of a fragment that broke off),
@@ -440,7 +446,7 @@ namespace fdem
         C.push_back(i);
     if (C.empty() && nt == n_binned)
       return true;
-    if (!bins_valid || buffer <= 0)
+    if (!bins_valid)
       return false;
     const std::size_t n_old = n_binned;
     if (!bin_new_triangles(s))
@@ -449,13 +455,15 @@ namespace fdem
       C.push_back(i);
     n_binned = nt;
 
-    std::vector<char> mark(nt, 0);
+    auto &mark = mark_;
+    mark.assign(nt, 0);
     for (const unsigned int c : C)
       mark[c] = 1;
     // Listed pairs of a changed triangle, turned by the new groups; the
     // others keep their place.
-    std::vector<std::pair<unsigned int, unsigned int>> kept, extra;
-    kept.reserve(candidates_.size());
+    auto &kept = kept_;
+    kept.clear();
+    std::vector<std::pair<unsigned int, unsigned int>> extra;
     for (const auto &[a, b] : candidates_)
       if (!(mark[a] | mark[b]))
         kept.emplace_back(a, b);

@@ -281,7 +281,7 @@ namespace fdem
         throw InputError(where +
                          " mixes triangles and quadrilaterals; a body has "
                          "one kind of cell");
-    simplex       = (nv == 3);
+    simplex     = (nv == 3);
     fracturable = (parameters.kind == BodyParameters::Kind::fracturable);
     if (fracturable && !simplex)
       throw InputError(where +

@@ -8,8 +8,21 @@
 
 namespace fdem
 {
+  // The dissipative impact law of Lisjak & Grasselli (2010) on the
+  // normalised overlap a of a contact: loading sigma = p a, unloading
+  // sigma = A a^B with A = p a_max^(1-B), a_max the largest overlap so far.
+  // The factor on the contact's normal force p a while it unloads:
+  // (a / a_max)^(B-1); 1 while it loads, or for B = 1 (elastic).
   inline double
-  impact_unloading_factor(double a, double a_max, double exponent);
+  impact_unloading_factor(const double a,
+                          const double a_max,
+                          const double exponent)
+  {
+    double scale = 1;
+    if (a < a_max && exponent != 1)
+      scale = std::pow(a / a_max, exponent - 1);
+    return scale;
+  }
 
   // The contact law between two owners (bodies, walls), as the kernel
   // (PotentialContactForce::add_forces) uses it: the normal penalty p,
@@ -64,22 +77,6 @@ namespace fdem
       return tangential_ratio * 3 * penalty * L / h;
     }
   };
-
-  // The dissipative impact law of Lisjak & Grasselli (2010) on the
-  // normalised overlap a of a contact: loading sigma = p a, unloading
-  // sigma = A a^B with A = p a_max^(1-B), a_max the largest overlap so far.
-  // The factor on the contact's normal force p a while it unloads:
-  // (a / a_max)^(B-1); 1 while it loads, or for B = 1 (elastic).
-  inline double
-  impact_unloading_factor(const double a,
-                          const double a_max,
-                          const double exponent)
-  {
-    double scale = 1;
-    if (a < a_max && exponent != 1)
-      scale = std::pow(a / a_max, exponent - 1);
-    return scale;
-  }
 
   // The elastic stick spring of a contact's tangential force, capped by
   // Tmax (Coulomb tan(phi) N, Mahabadi et al. 2010, or a joint's
