@@ -36,6 +36,19 @@ namespace fdem
             T[k][0] = search_.px(s, tt.point[k]);
             T[k][1] = search_.py(s, tt.point[k]);
           }
+        // Triangles whose boxes are apart do not overlap: most candidates
+        // (the list holds the pairs within the search margin).
+        const auto lo_hi = [](const double P[3][2], const unsigned int d) {
+          return std::minmax({P[0][d], P[1][d], P[2][d]});
+        };
+        bool apart = false;
+        for (unsigned int d = 0; d < 2 && !apart; ++d)
+          {
+            const auto c = lo_hi(C, d), t = lo_hi(T, d);
+            apart        = c.second < t.first || t.second < c.first;
+          }
+        if (apart)
+          continue;
         const double p = laws[tc.owner * n_owners + tt.owner].penalty;
         if (tc.free_edges)
           En += p * overlap_potential(C, T);

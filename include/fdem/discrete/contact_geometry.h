@@ -2,10 +2,8 @@
 #define fdem_discrete_contact_geometry_h
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <utility>
-#include <vector>
 
 namespace fdem
 {
@@ -229,31 +227,45 @@ namespace fdem
       return true;
     }
 
-    // Sutherland-Hodgman: the part of polygon `poly` inside the
-    // counter-clockwise triangle S.
-    inline std::vector<std::array<double, 2>>
-    clip(std::vector<std::array<double, 2>> poly, const double S[3][2])
+    // A convex polygon of at most 8 vertices, on the stack: a triangle
+    // clipped by three half-planes has at most 6.
+    struct SmallPolygon
     {
-      for (unsigned int e = 0; e < 3 && !poly.empty(); ++e)
+      double       p[8][2];
+      unsigned int n = 0;
+      void
+      add(const double x, const double y)
+      {
+        p[n][0] = x;
+        p[n][1] = y;
+        ++n;
+      }
+    };
+
+    // Sutherland-Hodgman: the part of the convex polygon `poly` inside the
+    // counter-clockwise triangle S (each clip adds at most one vertex).
+    inline SmallPolygon
+    clip(SmallPolygon poly, const double S[3][2])
+    {
+      for (unsigned int e = 0; e < 3 && poly.n > 0; ++e)
         {
-          const double                      *a = S[e], *b = S[(e + 1) % 3];
-          std::vector<std::array<double, 2>> out;
-          for (std::size_t i = 0; i < poly.size(); ++i)
+          const double *a = S[e], *b = S[(e + 1) % 3];
+          SmallPolygon  out;
+          for (unsigned int i = 0; i < poly.n && out.n + 2 <= 8; ++i)
             {
-              const auto  &P  = poly[i];
-              const auto  &Q  = poly[(i + 1) % poly.size()];
-              const double dp = cross(a, b, P.data());
-              const double dq = cross(a, b, Q.data());
+              const double *P  = poly.p[i];
+              const double *Q  = poly.p[(i + 1) % poly.n];
+              const double  dp = cross(a, b, P);
+              const double  dq = cross(a, b, Q);
               if (dp >= 0)
-                out.push_back(P);
+                out.add(P[0], P[1]);
               if ((dp >= 0) != (dq >= 0))
                 {
                   const double r = dp / (dp - dq);
-                  out.push_back(
-                    {{P[0] + r * (Q[0] - P[0]), P[1] + r * (Q[1] - P[1])}});
+                  out.add(P[0] + r * (Q[0] - P[0]), P[1] + r * (Q[1] - P[1]));
                 }
             }
-          poly = std::move(out);
+          poly = out;
         }
       return poly;
     }
@@ -274,20 +286,20 @@ namespace fdem
           const double       S[3][2] = {{T[k][0], T[k][1]},
                                         {T[l][0], T[l][1]},
                                         {G[0], G[1]}};
-          const auto         poly    = clip({{{C[0][0], C[0][1]}},
-                                             {{C[1][0], C[1][1]}},
-                                             {{C[2][0], C[2][1]}}},
-                                 S);
-          if (poly.size() < 3)
+          SmallPolygon tri;
+          for (unsigned int j = 0; j < 3; ++j)
+            tri.add(C[j][0], C[j][1]);
+          const SmallPolygon poly = clip(tri, S);
+          if (poly.n < 3)
             continue;
-          double a = 0, cx = 0, cy = 0;
-          for (std::size_t j = 1; j + 1 < poly.size(); ++j)
+          const auto &q = poly.p;
+          double      a = 0, cx = 0, cy = 0;
+          for (unsigned int j = 1; j + 1 < poly.n; ++j)
             {
-              const double t =
-                0.5 * cross(poly[0].data(), poly[j].data(), poly[j + 1].data());
+              const double t = 0.5 * cross(q[0], q[j], q[j + 1]);
               a += t;
-              cx += t * (poly[0][0] + poly[j][0] + poly[j + 1][0]) / 3;
-              cy += t * (poly[0][1] + poly[j][1] + poly[j + 1][1]) / 3;
+              cx += t * (q[0][0] + q[j][0] + q[j + 1][0]) / 3;
+              cy += t * (q[0][1] + q[j][1] + q[j + 1][1]) / 3;
             }
           if (!(a > 0))
             continue;
