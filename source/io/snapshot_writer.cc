@@ -133,6 +133,11 @@ namespace fdem
       DataOutBase::VtkFlags flags;
       flags.time  = s.time;
       flags.cycle = s.step;
+      // deal.II's default, best_compression, spent a third of a small
+      // scene's run in zlib (perf: 2,048 triangles, 2,000 steps, 7
+      // snapshots); best_speed writes files 10-20 % larger several times
+      // faster (doc/performance.md).
+      flags.compression_level = DataOutBase::VtkFlags::best_speed;
       out.set_flags(flags);
       return data_out;
     }
