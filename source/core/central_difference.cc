@@ -303,6 +303,54 @@ namespace fdem
     return lambda;
   }
 
+  std::vector<double>
+  CentralDifference::diagonal_stiffness(NodalState        &s,
+                                        const unsigned int probes)
+  {
+    const std::size_t   n = s.n_nodes();
+    std::vector<double> d(n, 0.);
+    if (n == 0 || probes == 0)
+      return d;
+    const auto x0 = s.x, y0 = s.y, vx0 = s.vx, vy0 = s.vy;
+    std::fill(s.vx.begin(), s.vx.end(), 0.);
+    std::fill(s.vy.begin(), s.vy.end(), 0.);
+    compute_forces(s, 0);
+    const auto f0x = s.fx, f0y = s.fy;
+    double     L   = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      L = std::max({L, std::abs(x0[i] - x0[0]), std::abs(y0[i] - y0[0])});
+    const double eps = 1e-7 * std::max(L, 1e-3);
+    // Random signs w (+-1 per component): the mean of w_i (K w)_i over the
+    // probes tends to K_ii, the couplings averaging out.
+    std::mt19937        gen(7);
+    std::vector<double> wx(n), wy(n);
+    for (unsigned int p = 0; p < probes; ++p)
+      {
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            wx[i] = gen() & 1 ? 1. : -1.;
+            wy[i] = gen() & 1 ? 1. : -1.;
+          }
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            s.x[i] = x0[i] + eps * wx[i];
+            s.y[i] = y0[i] + eps * wy[i];
+          }
+        compute_forces(s, 0);
+        for (std::size_t i = 0; i < n; ++i)
+          d[i] += 0.5 *
+                  (-(s.fx[i] - f0x[i]) * wx[i] - (s.fy[i] - f0y[i]) * wy[i]) /
+                  eps;
+      }
+    for (auto &v : d)
+      v = std::max(v / probes, 0.);
+    s.x  = x0;
+    s.y  = y0;
+    s.vx = vx0;
+    s.vy = vy0;
+    return d;
+  }
+
   double
   CentralDifference::critical_time_step(const double max_eigenvalue) const
   {

@@ -231,6 +231,51 @@ namespace fdem
     m.initialized = true;
   }
 
+  // Mass scaling of the relaxation. Dynamic relaxation converges in a
+  // number of steps that grows with omega_max / omega_min of M^-1 K; with
+  // the physical masses the smallest elements (a refined toe, a crack tip)
+  // set omega_max and so the step of the whole model, and the settling of
+  // the large, slow far field takes as many of those steps. Each node whose
+  // own step 2 sqrt(m / (2 K_ii)) (K_ii from diagonal_stiffness) is below
+  // the median node's gets the mass that brings it to the median, at most
+  // 8 times its own: without the cap the nodes of a body stiffened by its
+  // cohesive bonds grow so heavy that the body's own settling on its
+  // support becomes the slowest mode (the coarse planar slide of
+  // tests/scene/planar_slide_static did not settle in 100,000 steps, 47,180
+  // with the physical masses; 42,820 with the cap of 8, 36,740 with 4; the
+  // scene's mesh 148,020 and 203,760 steps against 340,000). The step is
+  // then the safety factor times the stable step of the scaled system
+  // (power iteration and the contributors' bounds), never below the run's.
+  double
+  Simulation::Impl::scale_masses_for_relaxation()
+  {
+    const auto          D = integrator.diagonal_stiffness(s, 16);
+    std::vector<double> t2;
+    t2.reserve(D.size());
+    for (std::size_t i = 0; i < D.size(); ++i)
+      if (D[i] > 0 && s.mass[i] > 0)
+        t2.push_back(2 * s.mass[i] / D[i]);
+    if (t2.empty())
+      return dt;
+    // (Uncapped, the 10 % and 25 % quantiles settled the planar slide in
+    // 150,000 and 140,000 steps, the median in 137,000; the 90 % one had not
+    // in 250,000: heavier far-field nodes slow its lowest modes.)
+    std::nth_element(t2.begin(), t2.begin() + t2.size() / 2, t2.end());
+    const double target = t2[t2.size() / 2];
+    for (std::size_t i = 0; i < D.size(); ++i)
+      if (D[i] > 0 && 2 * s.mass[i] / D[i] < target)
+        {
+          s.mass[i]     = std::min(0.5 * D[i] * target, 8 * s.mass[i]);
+          s.inv_mass[i] = 1 / s.mass[i];
+        }
+    double lambda = integrator.max_eigenvalue(s);
+    for (const auto *c : integrator.contributors)
+      lambda += c->eigenvalue_bound(s);
+    const double scaled =
+      prm.time.safety_factor * integrator.critical_time_step(lambda);
+    return std::isfinite(scaled) ? std::max(dt, scaled) : dt;
+  }
+
   void
   Simulation::Impl::relax()
   {
@@ -248,6 +293,12 @@ namespace fdem
     integrator.nodal_damping   = false;
     contact.hold_tangential(true);
     constraints.set_at_rest(true);
+    // The static state does not depend on the masses: the relaxation runs
+    // on fictitious ones (the physical ones are restored after it), and
+    // its step with them.
+    const auto   mass = s.mass, inv_mass = s.inv_mass;
+    const double dt_relax =
+      ip.mass_scaling ? scale_masses_for_relaxation() : dt;
     std::vector<double> rx, ry;
     double              rmax       = 0;
     unsigned int        worst      = 0;
@@ -263,7 +314,7 @@ namespace fdem
                             "state, at its step " +
                             std::to_string(k));
         s.time = 0;
-        step(dt, false);
+        step(dt_relax, false);
         if (prm.output.progress && k > 0 && k % 1000 == 0)
           {
             const auto now = std::chrono::steady_clock::now();
@@ -290,9 +341,15 @@ namespace fdem
           }
       }
     if (printed)
-      std::fprintf(stderr, "\n");
+      std::fprintf(stderr,
+                   "\nrelaxation: %lu steps of %.3g s (%s masses)\n",
+                   k,
+                   dt_relax,
+                   ip.mass_scaling ? "fictitious" : "physical");
     if (k == ip.max_relaxation_steps)
       warn_unsettled(*this, rmax / wmax, worst);
+    s.mass                     = mass;
+    s.inv_mass                 = inv_mass;
     integrator.local_damping   = 0;
     integrator.kinetic_damping = false;
     integrator.nodal_damping   = true;

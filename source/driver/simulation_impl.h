@@ -151,6 +151,9 @@ namespace fdem
     find_time_step();
     void
     relax();
+    // Fictitious masses for the relaxation; returns its step.
+    double
+    scale_masses_for_relaxation();
 
     // One step of the integrator, then the free surfaces that broken
     // interfaces opened are handed to the contact search

@@ -97,6 +97,16 @@ namespace fdem
       "alone (use 'Relaxation damping' = 0.8 then). On the planar slide "
       "kinetic settles to 1e-5 in about 90,000 steps, local took more than "
       "800,000 (doc/performance.md).");
+    prm.declare_entry(
+      "Relaxation mass scaling",
+      "true",
+      Bool(),
+      "Relax on fictitious masses: each node whose own stable step is "
+      "below the median node's gets the mass that brings it there (at "
+      "most 8 times its own), and the relaxation takes the stable step of "
+      "those masses. The static state does not depend on the masses; the "
+      "planar slide, whose toe's tip is meshed finer, settles in 148,000 "
+      "steps instead of 340,000 (doc/performance.md).");
     prm.declare_entry("Relaxation damping",
                       "0.3",
                       Double(0, 0.99),
@@ -130,6 +140,7 @@ namespace fdem
     dynamic_relaxation   = prm.get_bool("Dynamic relaxation");
     relaxation_method    = prm.get("Relaxation method");
     relaxation_damping   = prm.get_double("Relaxation damping");
+    mass_scaling         = prm.get_bool("Relaxation mass scaling");
     relaxation_tolerance = prm.get_double("Relaxation tolerance");
     max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
     solver_tolerance     = prm.get_double("Solver tolerance");

@@ -88,6 +88,14 @@ namespace fdem
     double
     max_eigenvalue(NodalState &s, unsigned int iterations = 300);
 
+    // Per node, an estimate of the diagonal of the stiffness K of the
+    // linearised forces at the current positions (the mean of its x and y
+    // entries) [N/m per unit thickness], from `probes` random-sign finite
+    // differences of compute_forces; for the fictitious masses of the
+    // dynamic relaxation.
+    std::vector<double>
+    diagonal_stiffness(NodalState &s, unsigned int probes);
+
     // Critical step 2/omega (sqrt(1+xi^2) - xi) of the damped scheme for
     // the given largest eigenvalue, xi from the contributors' damping.
     double

@@ -211,6 +211,7 @@ namespace fdem
     bool          static_solve;
     bool          dynamic_relaxation;
     std::string   relaxation_method;
+    bool          mass_scaling;
     double        relaxation_damping;
     double        relaxation_tolerance;
     unsigned long max_relaxation_steps;
