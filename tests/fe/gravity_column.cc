@@ -2,7 +2,8 @@
 // sides (uniaxial strain): sigma_yy = -rho g (H - y) and
 // sigma_xx = nu/(1-nu) sigma_yy. Checked from the static solve and from
 // dynamic relaxation, and the dynamic run started from the static state
-// stays at rest.
+// stays at rest. The relaxation's fictitious masses change its path, not
+// the static state, and the physical masses are back at time zero.
 #include <fdem/driver/simulation.h>
 
 #include "../tests.h"
@@ -31,6 +32,18 @@ namespace
            (static_solve ? "true" : "false") +
            "\n set Dynamic relaxation = " + (static_solve ? "false" : "true") +
            "\n set Relaxation tolerance = 1e-7\nend\n";
+  }
+
+  // The column graded from 1.4 m rows at its base to 0.1 m at its top, with
+  // the relaxation's masses fictitious or physical.
+  std::string
+  graded_scene(const bool fictitious)
+  {
+    std::string prm = scene(false);
+    prm.replace(prm.find("column.geo"), 10, "graded.geo");
+    return prm + "subsection Initial state\n set Relaxation mass scaling = " +
+           (fictitious ? "true" : "false") +
+           "\n set Maximum relaxation steps = 2000000\nend\n";
   }
 } // namespace
 
@@ -97,4 +110,35 @@ main(int argc, char **argv)
             1e-6);
         }
     }
+
+  // Where the rows are thin the nodes' own steps are short, and the
+  // relaxation gives them more mass (up to 8 times); the state it settles
+  // to is the same static equilibrium, node by node, to the relaxation's
+  // tolerance, and the masses of the run are the physical ones.
+  std::string geo = fdem_test::rectangle_geo(2, H, 4, 20);
+  geo.replace(geo.find("Transfinite Curve{2, 4} = 21;"),
+              29,
+              "Transfinite Curve{2} = 21 Using Progression 0.87;\n"
+              "Transfinite Curve{4} = 21 Using Progression 1.149;");
+  fdem_test::write_text("graded.geo", geo);
+  fdem::Simulation fictitious(
+    fdem::Parameters::from_string(graded_scene(true), "."));
+  fdem::Simulation physical(
+    fdem::Parameters::from_string(graded_scene(false), "."));
+  fictitious.initialize();
+  physical.initialize();
+  const auto &a = fictitious.state(), &b = physical.state();
+  double      du = 0, umax = 0, dm = 0;
+  for (std::size_t i = 0; i < b.n_nodes(); ++i)
+    {
+      du   = std::max(du, std::hypot(a.x[i] - b.x[i], a.y[i] - b.y[i]));
+      umax = std::max(umax, std::hypot(b.x[i] - b.X[i], b.y[i] - b.Y[i]));
+      dm   = std::max(dm, std::abs(a.mass[i] - b.mass[i]));
+    }
+  log.check_below("graded column, relaxed on fictitious against physical "
+                  "masses: largest nodal difference / largest displacement",
+                  du / umax,
+                  1e-5);
+  log.check_true("graded column: the run's masses are the physical ones",
+                 dm == 0);
 }
