@@ -225,6 +225,58 @@ namespace fdem
     return 0.5 * K;
   }
 
+  namespace
+  {
+    // A finite-difference probe of the forces about the current positions
+    // at rest: the state to restore, the forces at x0 and the probe's size
+    // (1e-7 of the model's extent). `forces` computes them into s.fx, s.fy.
+    struct ForceProbe
+    {
+      std::vector<double> x0, y0, vx0, vy0, f0x, f0y;
+      double              eps = 0;
+
+      template <typename Forces>
+      ForceProbe(NodalState &s, const Forces &forces)
+          : x0(s.x)
+          , y0(s.y)
+          , vx0(s.vx)
+          , vy0(s.vy)
+      {
+        std::fill(s.vx.begin(), s.vx.end(), 0.);
+        std::fill(s.vy.begin(), s.vy.end(), 0.);
+        forces();
+        f0x      = s.fx;
+        f0y      = s.fy;
+        double L = 0;
+        for (std::size_t i = 0; i < x0.size(); ++i)
+          L = std::max({L, std::abs(x0[i] - x0[0]), std::abs(y0[i] - y0[0])});
+        eps = 1e-7 * std::max(L, 1e-3);
+      }
+
+      // Positions x0 + eps w.
+      void
+      displace(NodalState                &s,
+               const std::vector<double> &wx,
+               const std::vector<double> &wy) const
+      {
+        for (std::size_t i = 0; i < x0.size(); ++i)
+          {
+            s.x[i] = x0[i] + eps * wx[i];
+            s.y[i] = y0[i] + eps * wy[i];
+          }
+      }
+
+      void
+      restore(NodalState &s) const
+      {
+        s.x  = x0;
+        s.y  = y0;
+        s.vx = vx0;
+        s.vy = vy0;
+      }
+    };
+  } // namespace
+
   double
   CentralDifference::max_eigenvalue(NodalState        &s,
                                     const unsigned int iterations)
@@ -232,16 +284,9 @@ namespace fdem
     const std::size_t n = s.n_nodes();
     if (n == 0)
       return 0;
-    const auto x0 = s.x, y0 = s.y, vx0 = s.vx, vy0 = s.vy;
-    std::fill(s.vx.begin(), s.vx.end(), 0.);
-    std::fill(s.vy.begin(), s.vy.end(), 0.);
-    compute_forces(s, 0);
-    const auto f0x = s.fx, f0y = s.fy;
-
-    double L = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      L = std::max({L, std::abs(x0[i] - x0[0]), std::abs(y0[i] - y0[0])});
-    const double eps = 1e-7 * std::max(L, 1e-3);
+    const ForceProbe probe(s, [&] { compute_forces(s, 0); });
+    const auto      &f0x = probe.f0x, &f0y = probe.f0y;
+    const double     eps = probe.eps;
 
     // Power iteration in the mass-weighted inner product on w.
     std::mt19937                           gen(42);
@@ -266,9 +311,8 @@ namespace fdem
           {
             wx[i] /= wmax;
             wy[i] /= wmax;
-            s.x[i] = x0[i] + eps * wx[i];
-            s.y[i] = y0[i] + eps * wy[i];
           }
+        probe.displace(s, wx, wy);
         compute_forces(s, 0);
         // K w = -(f(x0 + eps w) - f(x0)) / eps; Rayleigh quotient
         // w.K w / w.M w, then w <- M^-1 K w.
@@ -296,10 +340,7 @@ namespace fdem
         if (converged)
           break;
       }
-    s.x  = x0;
-    s.y  = y0;
-    s.vx = vx0;
-    s.vy = vy0;
+    probe.restore(s);
     return lambda;
   }
 
@@ -311,15 +352,9 @@ namespace fdem
     std::vector<double> d(n, 0.);
     if (n == 0 || probes == 0)
       return d;
-    const auto x0 = s.x, y0 = s.y, vx0 = s.vx, vy0 = s.vy;
-    std::fill(s.vx.begin(), s.vx.end(), 0.);
-    std::fill(s.vy.begin(), s.vy.end(), 0.);
-    compute_forces(s, 0);
-    const auto f0x = s.fx, f0y = s.fy;
-    double     L   = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      L = std::max({L, std::abs(x0[i] - x0[0]), std::abs(y0[i] - y0[0])});
-    const double eps = 1e-7 * std::max(L, 1e-3);
+    const ForceProbe probe(s, [&] { compute_forces(s, 0); });
+    const auto      &f0x = probe.f0x, &f0y = probe.f0y;
+    const double     eps = probe.eps;
     // Random signs w (+-1 per component): the mean of w_i (K w)_i over the
     // probes tends to K_ii, the couplings averaging out.
     std::mt19937        gen(7);
@@ -331,11 +366,7 @@ namespace fdem
             wx[i] = gen() & 1 ? 1. : -1.;
             wy[i] = gen() & 1 ? 1. : -1.;
           }
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            s.x[i] = x0[i] + eps * wx[i];
-            s.y[i] = y0[i] + eps * wy[i];
-          }
+        probe.displace(s, wx, wy);
         compute_forces(s, 0);
         for (std::size_t i = 0; i < n; ++i)
           d[i] += 0.5 *
@@ -344,10 +375,7 @@ namespace fdem
       }
     for (auto &v : d)
       v = std::max(v / probes, 0.);
-    s.x  = x0;
-    s.y  = y0;
-    s.vx = vx0;
-    s.vy = vy0;
+    probe.restore(s);
     return d;
   }
 

@@ -45,7 +45,7 @@ namespace fdem
         for (unsigned int d = 0; d < 2 && !apart; ++d)
           {
             const auto c = lo_hi(C, d), t = lo_hi(T, d);
-            apart        = c.second < t.first || t.second < c.first;
+            apart = c.second < t.first || t.second < c.first;
           }
         if (apart)
           continue;

@@ -286,7 +286,7 @@ namespace fdem
           const double       S[3][2] = {{T[k][0], T[k][1]},
                                         {T[l][0], T[l][1]},
                                         {G[0], G[1]}};
-          SmallPolygon tri;
+          SmallPolygon       tri;
           for (unsigned int j = 0; j < 3; ++j)
             tri.add(C[j][0], C[j][1]);
           const SmallPolygon poly = clip(tri, S);
