@@ -406,9 +406,11 @@ namespace fdem
             c.kt               = pd.h.k;
             c.restitution      = law.restitution;
             c.tangential_ratio = law.tangential_damping;
+            c.lever_begin      = pd.begin;
+            c.lever_end        = pd.end;
             damped_contacts.push_back(c);
           }
-        rigid_damping.add_forces(s, dt, damped_contacts);
+        rigid_damping.add_forces(s, dt, damped_contacts, levers);
       }
     seconds_total +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)

@@ -67,9 +67,13 @@ namespace fdem
   void
   RigidBodyContactDamping::add_forces(NodalState           &s,
                                       const double          dt,
-                                      std::vector<Contact> &contacts)
+                                      std::vector<Contact> &contacts,
+                                      const Levers         &levers)
   {
     last_dt = dt;
+    for (const auto &sn : support)
+      support_slot[sn.node] = -1;
+    support.clear();
     std::fill(loaded.begin(), loaded.end(), 0);
     std::fill(impacting.begin(), impacting.end(), 0);
     std::fill(loads.begin(), loads.end(), Load());
@@ -127,7 +131,8 @@ namespace fdem
         velocity_at(c.node_t, c.P, c.vt, vb);
         wn[k] = (va[0] - vb[0]) * c.n[0] + (va[1] - vb[1]) * c.n[1];
         // Rate of change of wn from the free sides' rigid accelerations
-        // (a support's local velocity taken as it is).
+        // and a supported body's nodal ones (a wall's velocity taken as it
+        // is).
         double dw = 0;
         for (unsigned int side = 0; side < 2; ++side)
           {
@@ -138,6 +143,18 @@ namespace fdem
             const double gx = r.ax - r.alpha * (c.P[1] - r.y);
             const double gy = r.ay + r.alpha * (c.P[0] - r.x);
             dw += (side == 0 ? 1 : -1) * (gx * c.n[0] + gy * c.n[1]);
+          }
+        // A supported body's nodes at the contact: their accelerations
+        // from the forces of the step so far (without them the brake,
+        // blind to the base's own ringing, made an elastic block shaken on
+        // a base slide 20 % beyond rigid-block Newmark at the default step
+        // and 0.4 % at 0.3 of it).
+        for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
+          {
+            const auto [node, w] = levers[l];
+            if (fragment(node) < 0 && s.mass[node] > 0)
+              dw +=
+                w * (s.fx[node] * c.n[0] + s.fy[node] * c.n[1]) / s.mass[node];
           }
         wt[k] = (va[0] - vb[0]) * c.t[0] + (va[1] - vb[1]) * c.t[1];
         // Sides in the order of the key, so that a pair's sums do not
@@ -176,6 +193,70 @@ namespace fdem
           }
       }
 
+    // The supported bodies' nodes at each pair's contacts, which take the
+    // reactions: their inverse mass for an impulse distributed like the
+    // normal force, sum over nodes of |sum_k (N_k / N) c_kp n_k|^2 / m_p
+    // (the brake's impulse moves them too), and their largest dashpot
+    // rate sum_k |c_kp| kt_k / m_p (the dashpot's explicit limit on them).
+    if (support_slot.size() < s.mass.size())
+      support_slot.resize(s.mass.size(), -1);
+    pair_begin.assign(pairs.size() + 1, 0);
+    for (std::size_t k = 0; k < contacts.size(); ++k)
+      if (contact_pair[k] >= 0)
+        ++pair_begin[contact_pair[k] + 1];
+    for (std::size_t q = 0; q < pairs.size(); ++q)
+      pair_begin[q + 1] += pair_begin[q];
+    pair_fill.assign(pair_begin.begin(), pair_begin.end() - 1);
+    pair_contacts.resize(pair_begin.back());
+    for (std::size_t k = 0; k < contacts.size(); ++k)
+      if (contact_pair[k] >= 0)
+        pair_contacts[pair_fill[contact_pair[k]]++] = k;
+    support_inv_m.assign(pairs.size(), 0.);
+    support_rate.assign(pairs.size(), 0.);
+    for (std::size_t q = 0; q < pairs.size(); ++q)
+      {
+        touched.clear();
+        const double N = pairs[q].N;
+        for (unsigned int i = pair_begin[q]; i < pair_begin[q + 1]; ++i)
+          {
+            const auto &c = contacts[pair_contacts[i]];
+            for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
+              {
+                const auto [p, w] = levers[l];
+                if (fragment(p) >= 0)
+                  continue;
+                int &slot = support_slot[p];
+                if (slot < 0)
+                  {
+                    slot = support.size();
+                    support.emplace_back();
+                    support.back().node = p;
+                    support.back().vx   = s.vx[p];
+                    support.back().vy   = s.vy[p];
+                  }
+                auto &sn = support[slot];
+                if (sn.mark != int(q))
+                  {
+                    sn.mark = q;
+                    sn.ax = sn.ay = sn.rate = 0;
+                    touched.push_back(slot);
+                  }
+                sn.ax += c.N / N * w * c.n[0];
+                sn.ay += c.N / N * w * c.n[1];
+                sn.rate += std::abs(w) * c.kt;
+              }
+          }
+        for (const auto slot : touched)
+          {
+            const auto  &sn = support[slot];
+            const double m  = s.mass[sn.node];
+            if (!(m > 0))
+              continue;
+            support_inv_m[q] += (sn.ax * sn.ax + sn.ay * sn.ay) / m;
+            support_rate[q] = std::max(support_rate[q], sn.rate / m);
+          }
+      }
+
     // Restitution: per pair, its approach rate w (normal-force weighted
     // relative normal velocity, < 0 approaching); in the rebound of a
     // cycle the brake J holds w at e times the cycle's largest approach
@@ -211,6 +292,7 @@ namespace fdem
                 (nx * nx + ny * ny) / r.M + (r.I > 0 ? rn * rn / r.I : 0);
               inv_mt += 1 / r.M;
             }
+        inv_m += support_inv_m[q];
         const double w = p.Nw / p.N;
         // A cycle ends when its rebound has reached the cap (the brake
         // held it): a new approach then starts the next cycle. A dip of w
@@ -263,6 +345,11 @@ namespace fdem
           {
             const double omega = std::sqrt(p.Kt * inv_mt);
             dash_beta[q]       = 2 * stable_ratio(p.xi, omega * dt) / omega;
+            // On a supported body's node the dashpot is explicit in the
+            // node's own velocity: beta sum |c| kt dt / m <= 1 keeps it
+            // well within the limit 2.
+            if (support_rate[q] > 0)
+              dash_beta[q] = std::min(dash_beta[q], 1 / (support_rate[q] * dt));
           }
       }
 
@@ -301,14 +388,21 @@ namespace fdem
         double       va[2], vb[2];
         velocity_at(c.node_c, c.P, c.vc, va);
         velocity_at(c.node_t, c.P, c.vt, vb);
+        bool supported = false;
         for (unsigned int side = 0; side < 2; ++side)
           {
             const int    f   = side_f[side];
             const double sgn = side == 0 ? 1 : -1;
+            if (f < 0 && (side == 0 ? c.node_c : c.node_t) < nn)
+              {
+                // A supported body: the reaction at its nodes (below).
+                supported = true;
+                continue;
+              }
             if (f < 0)
               {
-                // A support: no reaction; what the force on the free side
-                // does against the support's motion is the support's work.
+                // A wall: no reaction; what the force on the free side
+                // does against the wall's motion is the wall's work.
                 const double *vs = side == 0 ? va : vb;
                 for (unsigned int m = 0; m < 2; ++m)
                   step_support_work[m] +=
@@ -325,6 +419,24 @@ namespace fdem
                   sgn * ((c.P[0] - r.x) * g[m][1] - (c.P[1] - r.y) * g[m][0]);
               }
           }
+        if (supported)
+          for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
+            {
+              const auto [p, w] = levers[l];
+              if (fragment(p) >= 0)
+                continue;
+              auto &sn = support[support_slot[p]];
+              for (unsigned int m = 0; m < 2; ++m)
+                {
+                  sn.F[m][0] += w * g[m][0];
+                  sn.F[m][1] += w * g[m][1];
+                }
+            }
+      }
+    for (const auto &sn : support)
+      {
+        s.fx[sn.node] += sn.F[0][0] + sn.F[1][0];
+        s.fy[sn.node] += sn.F[0][1] + sn.F[1][1];
       }
     const auto &nodes = fragments->nodes();
     for (std::size_t f = 0; f < rigid.size(); ++f)
@@ -359,6 +471,16 @@ namespace fdem
     // momenta, so the rigid state is recomputed from the new arrays).
     if (!enabled())
       return;
+    // The reactions on supported bodies' nodes, on their mean velocity.
+    double support_nodes_work[2] = {0, 0};
+    for (const auto &sn : support)
+      {
+        const double vx = 0.5 * (sn.vx + s.vx[sn.node]),
+                     vy = 0.5 * (sn.vy + s.vy[sn.node]);
+        for (unsigned int m = 0; m < 2; ++m)
+          support_nodes_work[m] +=
+            (sn.F[m][0] * vx + sn.F[m][1] * vy) * last_dt;
+      }
     now = rigid;
     fragments->rigid_states(s, loaded, now);
     double work[2] = {0, 0};
@@ -377,12 +499,14 @@ namespace fdem
                       (a.I > 0 ? l.tau[m] / a.I * L : 0)) *
                      last_dt;
       }
-    // Dissipated = -(work on the free fragments) + the supports' work (the
-    // force on the free side times the support's velocity, with the old
-    // velocities), so that the balance closes exactly.
+    // Dissipated = -(work on the free fragments and on the supported
+    // bodies' nodes) + the walls' work (the force on the free side times
+    // the wall's velocity, with the old velocities), so that the balance
+    // closes exactly.
     for (unsigned int m = 0; m < 2; ++m)
       {
-        const double d = -work[m] + step_support_work[m];
+        const double d =
+          -work[m] - support_nodes_work[m] + step_support_work[m];
         (m == 0 ? dissipated_restitution : dissipated_dashpot) += d;
         support_work += step_support_work[m];
       }

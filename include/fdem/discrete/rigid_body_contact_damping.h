@@ -22,9 +22,9 @@ namespace fdem
   // are undamped, which lets Coulomb friction ratchet a block down a slope.
   // Two effects act on the relative motion of the fragments as rigid
   // bodies at each contact (a free fragment's velocity field V + omega x r;
-  // a supported fragment, one with a boundary condition, and a rigid wall
-  // move with their local velocity at the contact and take no reaction, as
-  // a support of infinite mass):
+  // a supported body, one with a boundary condition, moves with its local
+  // velocity at the contact and takes the reaction at its nodes there, with
+  // their mass; a rigid wall moves as prescribed and takes no reaction):
   //
   //  - restitution (Newton's law, e.g. Goldsmith 1960): in each approach and
   //    rebound cycle of a pair of fragments, the rebound rate of the pair
@@ -84,12 +84,21 @@ namespace fdem
       // The forces this adds on c at P (normal brake, tangential dashpot),
       // filled by add_forces(); the opposite acts on t.
       double brake = 0, dashpot = 0;
+      // The contact's levers [lever_begin, lever_end) in the list given to
+      // add_forces(): (node, c) with the velocity at P of side c minus that
+      // of side t the sum of c v(node), and a force g on c at P (-g on t)
+      // the nodal forces c g.
+      unsigned int lever_begin = 0, lever_end = 0;
     };
+    using Levers = std::vector<std::pair<unsigned int, double>>;
 
     // Adds the forces of the step for `contacts` (the active contacts, in
     // a fixed order) to s.fx, s.fy.
     void
-    add_forces(NodalState &s, double dt, std::vector<Contact> &contacts);
+    add_forces(NodalState           &s,
+               double                dt,
+               std::vector<Contact> &contacts,
+               const Levers         &levers);
 
     // The work of the forces of the step (exact, from the rigid modes).
     void
@@ -157,8 +166,26 @@ namespace fdem
     std::vector<int>                                contact_pair;
     std::vector<double>                             wn, wt, brake, dash_beta;
 
-    // The work of the step: dissipation estimates against supports.
+    // The work of the step: dissipation estimates against walls.
     double last_dt = 0, step_support_work[2] = {0, 0};
+
+    // Supported bodies' nodes at the step's contacts: the reaction forces
+    // of the step on them per mechanism and their old velocity, for the
+    // work; slot of a node in `support` (-1: none) and per pair the
+    // inverse mass of its support nodes for the brake and their largest
+    // dashpot rate (sum |c| kt / m) for the dashpot's stability.
+    struct SupportNode
+    {
+      unsigned int node;
+      double       F[2][2] = {{0, 0}, {0, 0}};
+      double       vx = 0, vy = 0;
+      double       ax = 0, ay = 0, rate = 0; // per pair, scratch
+      int          mark = -1;                // the pair of the scratch
+    };
+    std::vector<SupportNode>  support;
+    std::vector<int>          support_slot;
+    std::vector<unsigned int> pair_begin, pair_fill, pair_contacts, touched;
+    std::vector<double>       support_inv_m, support_rate;
   };
 } // namespace fdem
 
