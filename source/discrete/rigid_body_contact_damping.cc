@@ -115,6 +115,7 @@ namespace fdem
     pairs.clear();
     pair_of.clear();
     contact_pair.assign(contacts.size(), -1);
+    contact_supported.assign(contacts.size(), 0);
     wn.resize(contacts.size());
     wt.resize(contacts.size());
     for (std::size_t k = 0; k < contacts.size(); ++k)
@@ -149,7 +150,11 @@ namespace fdem
         // blind to the base's own ringing, made an elastic block shaken on
         // a base slide 20 % beyond rigid-block Newmark at the default step
         // and 0.4 % at 0.3 of it).
-        for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
+        contact_supported[k] =
+          (fc < 0 && c.node_c < nn) || (ft < 0 && c.node_t < nn);
+        for (unsigned int l = c.lever_begin;
+             contact_supported[k] && l < c.lever_end;
+             ++l)
           {
             const auto [node, w] = levers[l];
             if (fragment(node) < 0 && s.mass[node] > 0)
@@ -219,6 +224,8 @@ namespace fdem
         const double N = pairs[q].N;
         for (unsigned int i = pair_begin[q]; i < pair_begin[q + 1]; ++i)
           {
+            if (!contact_supported[pair_contacts[i]])
+              continue;
             const auto &c = contacts[pair_contacts[i]];
             for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
               {

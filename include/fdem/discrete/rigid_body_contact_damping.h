@@ -164,7 +164,8 @@ namespace fdem
     std::vector<Pair>                               pairs;
     std::unordered_map<std::uint64_t, unsigned int> pair_of;
     std::vector<int>                                contact_pair;
-    std::vector<double>                             wn, wt, brake, dash_beta;
+    std::vector<char>   contact_supported; // a side is a supported body
+    std::vector<double> wn, wt, brake, dash_beta;
 
     // The work of the step: dissipation estimates against walls.
     double last_dt = 0, step_support_work[2] = {0, 0};
