@@ -2,8 +2,8 @@
 // prm/block_on_plane.prm tilts gravity by 25 deg, which makes the base an
 // incline of 25 deg. The limit equilibrium is exact: the block stays if the
 // joint's friction angle is above 25 deg. h (mesh size) from the command
-// line or an including .geo; 0.375 m is the mesh on which the block slides
-// at 26 deg (doc/validation.md 0.2).
+// line or an including .geo; 0.375 m is the mesh on which the block slid
+// at 26 deg until the fix of 2026-12-21 (doc/validation.md 0.2, 0.0).
 If (!Exists(h)) h = 0.375; EndIf
 Point(1) = {-5, -5, 0, h}; Point(2) = {35, -5, 0, h};
 Point(3) = {35, 0, 0, h};  Point(4) = {25, 0, 0, h};
