@@ -151,6 +151,45 @@ namespace fdem_test
       return ok;
     }
   };
+  // A simulation's energy term or joint value by name (NaN if it has
+  // none): Sim is fdem::Simulation, a template so that this header needs
+  // no fdem header.
+  template <typename Sim>
+  double
+  energy_term(const Sim &sim, const std::string &name)
+  {
+    for (const auto &t : sim.energy_terms())
+      if (t.name == name)
+        return t.value;
+    return std::nan("");
+  }
+
+  template <typename Sim>
+  double
+  joint_value(const Sim &sim, const std::string &name)
+  {
+    for (const auto &p : sim.joint_values())
+      if (p.first == name)
+        return p.second;
+    return std::nan("");
+  }
+
+  // Mass-weighted mean over the nodes of body b of a nodal array of
+  // sim.state() (x, vx, vy, ...): the centre of mass, its velocity.
+  template <typename Sim, typename Array>
+  double
+  body_mean(Sim &sim, const unsigned int b, const Array &values)
+  {
+    const auto &s = sim.state();
+    double      M = 0, m = 0;
+    for (std::size_t i = 0; i < s.n_nodes(); ++i)
+      if (s.body[i] == b)
+        {
+          M += s.mass[i];
+          m += s.mass[i] * values[i];
+        }
+    return m / M;
+  }
 } // namespace fdem_test
 
 #endif

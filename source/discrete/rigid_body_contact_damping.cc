@@ -216,12 +216,11 @@ namespace fdem
     for (std::size_t k = 0; k < contacts.size(); ++k)
       if (contact_pair[k] >= 0)
         pair_contacts[pair_fill[contact_pair[k]]++] = k;
-    support_inv_m.assign(pairs.size(), 0.);
-    support_rate.assign(pairs.size(), 0.);
     for (std::size_t q = 0; q < pairs.size(); ++q)
       {
         touched.clear();
-        const double N = pairs[q].N;
+        auto        &pq = pairs[q];
+        const double N  = pq.N;
         for (unsigned int i = pair_begin[q]; i < pair_begin[q + 1]; ++i)
           {
             if (!contact_supported[pair_contacts[i]])
@@ -259,8 +258,8 @@ namespace fdem
             const double m  = s.mass[sn.node];
             if (!(m > 0))
               continue;
-            support_inv_m[q] += (sn.ax * sn.ax + sn.ay * sn.ay) / m;
-            support_rate[q] = std::max(support_rate[q], sn.rate / m);
+            pq.support_inv_m += (sn.ax * sn.ax + sn.ay * sn.ay) / m;
+            pq.support_rate = std::max(pq.support_rate, sn.rate / m);
           }
       }
 
@@ -299,7 +298,7 @@ namespace fdem
                 (nx * nx + ny * ny) / r.M + (r.I > 0 ? rn * rn / r.I : 0);
               inv_mt += 1 / r.M;
             }
-        inv_m += support_inv_m[q];
+        inv_m += p.support_inv_m;
         const double w = p.Nw / p.N;
         // A cycle ends when its rebound has reached the cap (the brake
         // held it): a new approach then starts the next cycle. A dip of w
@@ -355,8 +354,8 @@ namespace fdem
             // On a supported body's node the dashpot is explicit in the
             // node's own velocity: beta sum |c| kt dt / m <= 1 keeps it
             // well within the limit 2.
-            if (support_rate[q] > 0)
-              dash_beta[q] = std::min(dash_beta[q], 1 / (support_rate[q] * dt));
+            if (p.support_rate > 0)
+              dash_beta[q] = std::min(dash_beta[q], 1 / (p.support_rate * dt));
           }
       }
 
@@ -395,17 +394,13 @@ namespace fdem
         double       va[2], vb[2];
         velocity_at(c.node_c, c.P, c.vc, va);
         velocity_at(c.node_t, c.P, c.vt, vb);
-        bool supported = false;
         for (unsigned int side = 0; side < 2; ++side)
           {
             const int    f   = side_f[side];
             const double sgn = side == 0 ? 1 : -1;
+            // A supported body takes the reaction at its nodes (below).
             if (f < 0 && (side == 0 ? c.node_c : c.node_t) < nn)
-              {
-                // A supported body: the reaction at its nodes (below).
-                supported = true;
-                continue;
-              }
+              continue;
             if (f < 0)
               {
                 // A wall: no reaction; what the force on the free side
@@ -426,7 +421,7 @@ namespace fdem
                   sgn * ((c.P[0] - r.x) * g[m][1] - (c.P[1] - r.y) * g[m][0]);
               }
           }
-        if (supported)
+        if (contact_supported[k])
           for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
             {
               const auto [p, w] = levers[l];

@@ -16,19 +16,6 @@
 
 #include <cmath>
 
-namespace
-{
-  double
-  value(const std::vector<std::pair<std::string, double>> &values,
-        const std::string                                 &name)
-  {
-    for (const auto &p : values)
-      if (p.first == name)
-        return p.second;
-    return std::nan("");
-  }
-} // namespace
-
 int
 main(int argc, char **argv)
 {
@@ -48,7 +35,7 @@ main(int argc, char **argv)
   sim.initialize();
   const double dt = sim.time_step();
   sim.advance(std::lround(0.5 / dt));
-  const double u0 = value(sim.joint_values(), "joint mean slip");
+  const double u0 = fdem_test::joint_value(sim, "joint mean slip");
   double       k0 = 0, k1 = 0;
   // The largest kinetic energy in 0.5-1 s and in 1.5-2 s.
   for (unsigned int part = 0; part < 3; ++part)
@@ -60,16 +47,12 @@ main(int argc, char **argv)
         if (part == 2)
           k1 = std::max(k1, sim.kinetic_energy());
       }
-  const double u1 = value(sim.joint_values(), "joint mean slip");
+  const double u1 = fdem_test::joint_value(sim, "joint mean slip");
   log.check_below("joint mean slip from 0.5 to 2 s [m]", u1 - u0, 5e-5);
   log.check_true("largest kinetic energy in 1.5-2 s below that in 0.5-1 s",
                  k1 < k0);
   log.check_below("energy balance error", sim.energy_balance_error(), 0.005);
-  double support_work = std::nan("");
-  for (const auto &t : sim.energy_terms())
-    if (t.name == "support work")
-      support_work = t.value;
   log.check_below("|support work| of the contact damping [J/m]",
-                  std::abs(support_work),
+                  std::abs(fdem_test::energy_term(sim, "support work")),
                   1e-9);
 }

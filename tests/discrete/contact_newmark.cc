@@ -202,15 +202,7 @@ namespace
   double
   com_x(fdem::Simulation &sim, const unsigned int b)
   {
-    const auto &s = sim.state();
-    double      M = 0, x = 0;
-    for (std::size_t i = 0; i < s.n_nodes(); ++i)
-      if (s.body[i] == b)
-        {
-          M += s.mass[i];
-          x += s.mass[i] * s.x[i];
-        }
-    return x / M;
+    return fdem_test::body_mean(sim, b, sim.state().x);
   }
 
   void

@@ -43,19 +43,9 @@ namespace
     const unsigned int blk = sim.body_index("block");
     // 10 ms of flight to the slab, the impact, and 30 ms after.
     sim.advance(std::lround(0.06 / sim.time_step()));
-    const auto &s = sim.state();
-    double      M = 0, p = 0;
-    for (std::size_t i = 0; i < s.n_nodes(); ++i)
-      if (s.body[i] == blk)
-        {
-          M += s.mass[i];
-          p += s.mass[i] * s.vy[i];
-        }
-    double support_work = std::nan("");
-    for (const auto &t : sim.energy_terms())
-      if (t.name == "support work")
-        support_work = t.value;
-    return {p / M / 5, sim.energy_balance_error(), support_work};
+    return {fdem_test::body_mean(sim, blk, sim.state().vy) / 5,
+            sim.energy_balance_error(),
+            fdem_test::energy_term(sim, "support work")};
   }
 } // namespace
 

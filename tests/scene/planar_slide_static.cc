@@ -36,15 +36,6 @@ namespace
            "subsection Output\n set Write VTU = false\n"
            " set Progress = false\nend\n";
   }
-
-  double
-  mean_slip(const fdem::Simulation &sim)
-  {
-    for (const auto &p : sim.joint_values())
-      if (p.first == "joint mean slip")
-        return p.second;
-    return std::nan("");
-  }
 } // namespace
 
 int
@@ -95,17 +86,17 @@ main(int argc, char **argv)
       // the 2 s is below 0.5 mm (0.27 mm measured; 6.8 mm in all). One
       // that cannot keeps accelerating (7.8 cm in 1 s; a rigid block on a
       // plane would slide 9 cm).
-      const double u0 = mean_slip(sim);
+      const double u0 = fdem_test::joint_value(sim, "joint mean slip");
       sim.advance(std::lround(0.75 * T / sim.time_step()));
-      const double u1 = mean_slip(sim);
+      const double u1 = fdem_test::joint_value(sim, "joint mean slip");
       sim.advance(std::lround(0.25 * T / sim.time_step()));
-      const double      du = mean_slip(sim) - u0;
+      const double du = fdem_test::joint_value(sim, "joint mean slip") - u0;
       const std::string what =
         "phi_p = phi_r = " + fdem_test::Log::round(phi) + " deg: joint slip ";
       if (stays)
         {
           log.check_below(what + "from 1.5 to 2 s [m]",
-                          mean_slip(sim) - u1,
+                          fdem_test::joint_value(sim, "joint mean slip") - u1,
                           5e-4);
           log.check_below(what + "over 2 s [m]", du, 0.02);
         }

@@ -159,6 +159,9 @@ namespace fdem
       double Kt = 0;
       double e = 1, xi = 0;
       double Ndw = 0; // sum N dw/dt, the predicted change of the rate
+      // Its supported bodies' nodes: their inverse mass for the brake's
+      // impulse and their largest dashpot rate sum |c| kt / m.
+      double support_inv_m = 0, support_rate = 0;
     };
     // Buffers of add_forces(), kept so that a step allocates nothing.
     std::vector<Pair>                               pairs;
@@ -172,9 +175,7 @@ namespace fdem
 
     // Supported bodies' nodes at the step's contacts: the reaction forces
     // of the step on them per mechanism and their old velocity, for the
-    // work; slot of a node in `support` (-1: none) and per pair the
-    // inverse mass of its support nodes for the brake and their largest
-    // dashpot rate (sum |c| kt / m) for the dashpot's stability.
+    // work; slot of a node in `support` (-1: none).
     struct SupportNode
     {
       unsigned int node;
@@ -186,7 +187,6 @@ namespace fdem
     std::vector<SupportNode>  support;
     std::vector<int>          support_slot;
     std::vector<unsigned int> pair_begin, pair_fill, pair_contacts, touched;
-    std::vector<double>       support_inv_m, support_rate;
   };
 } // namespace fdem
 
