@@ -275,7 +275,7 @@ namespace fdem
             }
           const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
           const auto   sp = TangentialSpring::update(
-            old.T, old.k, kt, du, Tmax, hold_tangential_);
+            old.T, old.k, kt, du, Tmax, settling_);
           const double T = sp.T;
           pd.slip        = sp.slip;
           pd.h.T         = T;
@@ -404,7 +404,8 @@ namespace fdem
             c.T                = pd.h.T;
             c.Tmax             = pd.Tmax;
             c.kt               = pd.h.k;
-            c.restitution      = law.restitution;
+            // (No brake while the initial state settles: settling().)
+            c.restitution      = settling_ ? 1. : law.restitution;
             c.tangential_ratio = law.tangential_damping;
             c.lever_begin      = pd.begin;
             c.lever_end        = pd.end;

@@ -291,7 +291,7 @@ namespace fdem
     integrator.local_damping   = ip.relaxation_damping;
     integrator.kinetic_damping = ip.relaxation_method == "kinetic";
     integrator.nodal_damping   = false;
-    contact.hold_tangential(true);
+    contact.settling(true);
     constraints.set_at_rest(true);
     // The static state does not depend on the masses: the relaxation runs
     // on fictitious ones (the physical ones are restored after it), and
@@ -353,7 +353,7 @@ namespace fdem
     integrator.local_damping   = 0;
     integrator.kinetic_damping = false;
     integrator.nodal_damping   = true;
-    contact.hold_tangential(false);
+    contact.settling(false);
     constraints.set_at_rest(false);
     std::fill(s.vx.begin(), s.vx.end(), 0.);
     std::fill(s.vy.begin(), s.vy.end(), 0.);

@@ -87,15 +87,27 @@ namespace fdem
               unsigned int                                           owner_b,
               const std::set<std::pair<unsigned int, unsigned int>> &edges);
 
-    // Whether the tangential forces are held without a cap (no friction
-    // slip, no joint degradation): while the initial state settles, so
-    // that it is the elastic gravity equilibrium whatever the path of the
-    // relaxation, and a piece that cannot stand moves from time zero on
-    // (the practice of block codes: equilibrium with strong joints first).
+    // Whether the initial state is settling (the dynamic relaxation). Then
+    //  - the tangential forces are held without a cap (no friction slip, no
+    //    joint degradation), so that it is the elastic gravity equilibrium
+    //    whatever the path of the relaxation, and a piece that cannot stand
+    //    moves from time zero on (the practice of block codes: equilibrium
+    //    with strong joints first);
+    //  - the restitution brake is off (RigidBodyContactDamping): it is an
+    //    impact law, and the relaxation's kinetic damping zeroes the
+    //    velocities at each peak of the kinetic energy, so a cycle's largest
+    //    approach is tiny and the brake held an over-pressed contact's
+    //    return to e times it; the rock fall at e = 0.3 crept towards rest
+    //    and stopped at 200,000 steps with 6e-3 of a weight unbalanced,
+    //    where e = 0.5 settled in 30,840 steps (30,580 without the brake at
+    //    either e). The tangential dashpot stays: it damps the contacts'
+    //    stick modes, which the kinetic damping alone settles more slowly
+    //    (33,070 steps without either).
+    // The static state depends on neither.
     void
-    hold_tangential(const bool hold)
+    settling(const bool on)
     {
-      hold_tangential_ = hold;
+      settling_ = on;
     }
 
     std::string
@@ -222,7 +234,7 @@ namespace fdem
     void
     after_load(const std::string &file);
 
-    bool hold_tangential_ = false;
+    bool settling_ = false;
     struct Key
     {
       unsigned int  owner, cell;
