@@ -3,7 +3,8 @@
 
 usage: /usr/bin/python3 tools/planar_slide_convergence.py FDEM CSV \
            [--cases degrading,constant] [--h 3,2.12,1.5,1.06,0.75] \
-           [--safety 0.9,0.5] [--near 2.5] [--far 6] [--threads 1]
+           [--safety 0.9,0.5] [--near 2.5] [--far 6] [--toe h_block] \
+           [--threads 1]
        /usr/bin/python3 tools/planar_slide_convergence.py --report CSV
        /usr/bin/python3 tools/planar_slide_convergence.py --refill CSV
 
@@ -13,7 +14,9 @@ and appends a row per run to CSV; a run whose row is already in CSV is not
 run again, so the study can be continued. The block and the joint are
 refined (h_block); the near and far field keep the scene's 2.5 and 6 m unless
 --near/--far say otherwise (the 2 Hz wave is 190 m long: 30 elements per
-wavelength at 6 m). --report prints, per case, safety and quantity, the
+wavelength at 6 m); the toe's tip keeps the scene's 0.5 m unless --toe gives
+a size or "h_block" (the tip meshed like the block, the family of
+doc/figures/planar_slide_convergence.csv; its runs are named ..._th_block). --report prints, per case, safety and quantity, the
 values on the meshes, the observed order and the Richardson limit of the
 three finest meshes with Roache's grid convergence index (safety 1.25) as
 its uncertainty.
@@ -50,8 +53,9 @@ def u_star():
     return U_P * (t(PHI_P) - t(PHI_R)) / (t(PSI) - t(PHI_R))
 
 
-def run_name(case, h, near, far, safety):
-    return f"conv_{case}_h{h}_n{near}_f{far}_s{safety}"
+def run_name(case, h, near, far, safety, toe=""):
+    return (f"conv_{case}_h{h}_n{near}_f{far}_s{safety}" +
+            (f"_t{toe}" if toe else ""))
 
 
 def block_columns(row, out):
@@ -62,9 +66,10 @@ def block_columns(row, out):
         row[key] = f"{variant.block_displacement(out, t):.5f}"
 
 
-def measure(fdem, case, h, near, far, safety, threads):
-    name = run_name(case, h, near, far, safety)
-    prm = variant.write_scene(name, case, [h, near, far], safety)
+def measure(fdem, case, h, near, far, safety, threads, toe=""):
+    name = run_name(case, h, near, far, safety, toe)
+    mesh = [h, near, far] + ([h if toe == "h_block" else toe] if toe else [])
+    prm = variant.write_scene(name, case, mesh, safety)
     cpu = {}
     wall, done = variant.run(fdem, prm, threads, cpu)
     out = os.path.join(os.path.dirname(prm), name)
@@ -129,7 +134,7 @@ def upgrade_table(path):
 def run_study(args):
     fdem, path = args[0], args[1]
     opts = dict(cases="degrading,constant", h="3,2.12,1.5,1.06,0.75",
-                safety="0.9,0.5", near="2.5", far="6", threads="1")
+                safety="0.9,0.5", near="2.5", far="6", toe="", threads="1")
     i = 2
     while i < len(args):
         opts[args[i].lstrip("-")] = args[i + 1]
@@ -144,7 +149,7 @@ def run_study(args):
         if key in done:
             continue
         row = measure(fdem, case, h, opts["near"], opts["far"], s,
-                      opts["threads"])
+                      opts["threads"], opts["toe"])
         with open(path, "a", newline="") as f:
             csv.DictWriter(f, COLUMNS).writerow(row)
         print(", ".join(f"{k} {row[k]}" for k in COLUMNS), flush=True)
