@@ -4,12 +4,15 @@
 // fixed order (include/fdem/core/parallel.h). Scenes: the Brazilian disc
 // (fracturable body: DG triangles, cohesive interfaces that break,
 // prescribed velocities), an elastic block of CG triangles and one of
-// quadrilaterals under gravity (shared nodes: the buffered scatter).
+// quadrilaterals under gravity (shared nodes: the buffered scatter), and a
+// rubble of 144 small bodies falling into a box (each body one serial call,
+// the bodies on the threads; contact with friction and its damping).
 #include <deal.II/base/multithread_info.h>
 
 #include <fdem/discrete/cohesive_interfaces.h>
 #include <fdem/driver/simulation.h>
 
+#include "../discrete/contact_scenes.h"
 #include "../tests.h"
 
 #include <cstring>
@@ -122,4 +125,20 @@ main(int argc, char **argv)
         log.check_true(name + ": 1 and 2 threads bit-identical",
                        bit_identical(one, two));
       }
+
+  {
+    const auto prm = fdem::Parameters::from_string(
+      fdem_test::rubble_scene(12, "rubble.geo") +
+        "subsection Initial state\n set Static solve = false\n"
+        " set Dynamic relaxation = false\nend\n",
+      ".");
+    const Result one = run(prm, 1, 1500);
+    const Result two = run(prm, 2, 1500);
+    double       v   = 0;
+    for (std::size_t i = 0; i < one.values.size() / 6; ++i)
+      v = std::max(v, std::abs(one.values[2 * one.values.size() / 6 + i]));
+    log.check_true("rubble of 144 bodies: moving", v > 0);
+    log.check_true("rubble of 144 bodies: 1 and 2 threads bit-identical",
+                   bit_identical(one, two));
+  }
 }
