@@ -260,6 +260,10 @@ namespace
                    kind.c_str(),
                    sim->cohesive_interfaces().n_broken(),
                    sim->cohesive_interfaces().n_interfaces());
+    // (A thread count that ran no window, with FDEM_BENCH_THREADS: nan.)
+    for (double &v : ns)
+      if (v == 1e300)
+        v = std::nan("");
     std::printf("ROW %u %u %.3f %.3f %.1f %.1f %.1f\n",
                 sim->n_cells(),
                 static_cast<unsigned int>(sim->state().n_nodes()),
