@@ -174,6 +174,21 @@ namespace fdem_test
     return std::nan("");
   }
 
+  // The fragments of the body named `body` (sim.fragments().compute() on
+  // the current state), in their order.
+  template <typename Sim>
+  auto
+  body_fragments(Sim &sim, const std::string &body)
+  {
+    const unsigned int b   = sim.body_index(body);
+    auto               all = sim.fragments().compute(sim.state());
+    decltype(all)      out;
+    for (const auto &g : all)
+      if (g.body == b)
+        out.push_back(g);
+    return out;
+  }
+
   // Mass-weighted mean over the nodes of body b of a nodal array of
   // sim.state() (x, vx, vy, ...): the centre of mass, its velocity.
   template <typename Sim, typename Array>

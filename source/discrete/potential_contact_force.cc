@@ -274,8 +274,8 @@ namespace fdem
               Tmax = law.tangential_cap(normal);
             }
           const double du = (vr[0] * tx + vr[1] * ty) / wsum * dt;
-          const auto   sp = TangentialSpring::update(
-            old.T, old.k, kt, du, Tmax, settling_);
+          const auto   sp =
+            TangentialSpring::update(old.T, old.k, kt, du, Tmax, settling_);
           const double T = sp.T;
           pd.slip        = sp.slip;
           pd.h.T         = T;
@@ -400,10 +400,10 @@ namespace fdem
                 c.vc[d] = pd.vc[d];
                 c.vt[d] = pd.vt[d];
               }
-            c.N                = pd.normal;
-            c.T                = pd.h.T;
-            c.Tmax             = pd.Tmax;
-            c.kt               = pd.h.k;
+            c.N    = pd.normal;
+            c.T    = pd.h.T;
+            c.Tmax = pd.Tmax;
+            c.kt   = pd.h.k;
             // (No brake while the initial state settles: settling().)
             c.restitution      = settling_ ? 1. : law.restitution;
             c.tangential_ratio = law.tangential_damping;

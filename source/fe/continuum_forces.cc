@@ -386,49 +386,37 @@ namespace fdem
   {
     double             rate = 0;
     const unsigned int P    = parallel::n_threads();
+    auto               run  = small_runs_.begin();
     for (std::size_t b = 0; b < blocks_.size();)
       {
         // A run of blocks of at most one chunk of cells each (many small
         // bodies: the rubble of a blocky rock mass) runs on the threads
-        // body by body, each body's blocks in order and straight to their
-        // nodes: bodies share no nodes, so each node sums its terms in the
-        // serial order. (Block by block, each would be one serial call,
-        // with the buffer and its gather on top when P > 1: two threads
-        // were slower than one on 2,500 bodies.)
-        if (blocks_[b].n_cells() <= parallel::chunk_size)
+        // block by block, each straight to its nodes: a block is one body
+        // and bodies share no nodes, so each node sums its terms in the
+        // serial order. (Block by block in turn, each would be one serial
+        // call, with the buffer and its gather on top when P > 1: two
+        // threads were slower than one on 2,500 bodies.)
+        if (run != small_runs_.end() && run->begin == b)
           {
-            std::size_t end = b, cells = 0;
-            std::vector<std::size_t> group_begin;
-            for (; end < blocks_.size() &&
-                   blocks_[end].n_cells() <= parallel::chunk_size;
-                 ++end)
-              {
-                if (end == b || blocks_[end].body != blocks_[end - 1].body)
-                  group_begin.push_back(end);
-                cells += blocks_[end].n_cells();
-              }
-            group_begin.push_back(end);
-            const std::size_t n_groups = group_begin.size() - 1;
-            std::vector<double> block_rate(end - b, 0.);
+            const std::size_t n = run->end - run->begin;
             parallel::for_range(
-              n_groups,
-              [&](const std::size_t g0, const std::size_t g1) {
-                for (std::size_t g = g0; g < g1; ++g)
-                  for (std::size_t k = group_begin[g]; k < group_begin[g + 1];
-                       ++k)
-                    block_rate[k - b] = block_forces(
-                      blocks_[k], s, 0, blocks_[k].n_cells(), nullptr, nullptr);
+              n,
+              [&](const std::size_t k0, const std::size_t k1) {
+                for (std::size_t k = b + k0; k < b + k1; ++k)
+                  block_rate_[k] = block_forces(
+                    blocks_[k], s, 0, blocks_[k].n_cells(), nullptr, nullptr);
               },
               std::max<std::size_t>(1,
-                                    parallel::chunk_size * n_groups /
-                                      std::max<std::size_t>(cells, 1)));
-            for (const double r : block_rate)
-              rate += r;
-            b = end;
+                                    parallel::chunk_size * n /
+                                      std::max<std::size_t>(run->cells, 1)));
+            for (std::size_t k = run->begin; k < run->end; ++k)
+              rate += block_rate_[k];
+            b = run->end;
+            ++run;
             continue;
           }
-        auto              &blk = blocks_[b++];
-        const bool         tri = blk.n_q == 1 && blk.nodes_per_cell == 3;
+        auto      &blk = blocks_[b++];
+        const bool tri = blk.n_q == 1 && blk.nodes_per_cell == 3;
         // An elastic block on several threads: one run of cells per
         // thread, straight to the nodes but for the few deferred slots
         // (a viscous block sums its power chunk by chunk and keeps the

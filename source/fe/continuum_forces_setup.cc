@@ -84,7 +84,17 @@ namespace fdem
         blk.buffer_x.resize(blk.nodes.size() * blk.n_q);
         blk.buffer_y.resize(blk.nodes.size() * blk.n_q);
       }
+    const std::size_t cells = blk.n_cells();
     blocks_.push_back(std::move(blk));
+    if (cells <= parallel::chunk_size)
+      {
+        const std::size_t b = blocks_.size() - 1;
+        if (small_runs_.empty() || small_runs_.back().end != b)
+          small_runs_.push_back({b, b, 0});
+        small_runs_.back().end = b + 1;
+        small_runs_.back().cells += cells;
+      }
+    block_rate_.resize(blocks_.size());
   }
 
   void

@@ -46,42 +46,30 @@ namespace
            " subsection Ground motion x\n  set Type = none\n end\n"
            " subsection Ground motion y\n  set Type = none\n end\nend\n";
   }
-
-  std::vector<fdem::Fragments::Fragment>
-  boulders(fdem::Simulation &sim)
-  {
-    const unsigned int                     b = sim.body_index("boulders");
-    std::vector<fdem::Fragments::Fragment> out;
-    for (const auto &g : sim.fragments().compute(sim.state()))
-      if (g.body == b)
-        out.push_back(g);
-    return out;
-  }
 } // namespace
 
 int
 main(int argc, char **argv)
 {
-  fdem::Session  session(argc, argv);
-  fdem_test::Log log;
+  fdem::Session                                       session(argc, argv);
+  fdem_test::Log                                      log;
   std::vector<std::vector<fdem::Fragments::Fragment>> settled;
   for (const double e : {0.5, 0.3})
     {
       char tag[32];
       std::snprintf(tag, sizeof tag, "e = %.1f", e);
-      unsigned int warnings = 0;
-      const auto   old      = fdem::set_warning_sink(
-        [&](const std::string &m) {
-          ++warnings;
-          std::fprintf(stderr, "warning: %s\n", m.c_str());
-        });
+      unsigned int     warnings = 0;
+      const auto       old = fdem::set_warning_sink([&](const std::string &m) {
+        ++warnings;
+        std::fprintf(stderr, "warning: %s\n", m.c_str());
+      });
       fdem::Simulation sim(fdem::Parameters::from_string(scene(e), "."));
       sim.initialize();
       fdem::set_warning_sink(old);
       log.check_true(std::string(tag) + ": the relaxation settles to its "
                                         "tolerance within 60,000 steps",
                      warnings == 0);
-      settled.push_back(boulders(sim));
+      settled.push_back(fdem_test::body_fragments(sim, "boulders"));
       log.check_absolute(std::string(tag) + ": boulders at the start",
                          settled.back().size(),
                          29,

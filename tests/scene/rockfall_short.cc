@@ -46,18 +46,6 @@ namespace
            " subsection Ground motion y\n  set File = " + src +
            "/prm/records/RSN6_IMPVALL.I_I-ELC-UP.AT2\n end\nend\n" + extra;
   }
-
-  std::vector<fdem::Fragments::Fragment>
-  boulder_fragments(fdem::Simulation &sim)
-  {
-    const unsigned int                     b = sim.body_index("boulders");
-    const auto                            &f = sim.fragments();
-    std::vector<fdem::Fragments::Fragment> out;
-    for (const auto &g : f.compute(sim.state()))
-      if (g.body == b)
-        out.push_back(g);
-    return out;
-  }
 } // namespace
 
 int
@@ -90,7 +78,7 @@ main(int argc, char **argv)
         }
       else
         sim.load_checkpoint("settled.h5");
-      const auto start = boulder_fragments(sim);
+      const auto start = fdem_test::body_fragments(sim, "boulders");
       if (shaking)
         log.check_absolute("boulders (fragments) at the start",
                            start.size(),
@@ -105,7 +93,7 @@ main(int argc, char **argv)
         }
       double       d_max = 0;
       unsigned int n     = 0;
-      for (const auto &g : boulder_fragments(sim))
+      for (const auto &g : fdem_test::body_fragments(sim, "boulders"))
         if (g.parent < start.size())
           {
             const auto  &a = start[g.parent];
@@ -145,14 +133,14 @@ main(int argc, char **argv)
     sim.initialize();
     const double T       = 0.8;
     const auto   steps   = std::lround(T / sim.time_step());
-    auto         before  = boulder_fragments(sim);
+    auto         before  = fdem_test::body_fragments(sim, "boulders");
     bool         through = false;
     double       worst   = 0;
     for (int k = 0; k < 16; ++k)
       {
         sim.advance(steps / 16);
         worst          = std::max(worst, sim.energy_balance_error());
-        const auto now = boulder_fragments(sim);
+        const auto now = fdem_test::body_fragments(sim, "boulders");
         for (const auto &g : now)
           for (const auto &a : before)
             if (a.parent == g.parent && g.x < -3.5 && a.x > -3 && g.y < 4 &&

@@ -106,8 +106,18 @@ namespace fdem
 
   private:
     std::vector<Block> blocks_;
-    double             viscous_dissipation = 0;
-    double             max_eta_over_mu     = 0;
+    // Runs [begin, end) of consecutive blocks of at most one chunk of cells
+    // each (many small bodies), with their cells: add_forces() runs each on
+    // the threads block by block; and each block's viscous power of the
+    // step, summed in block order.
+    struct SmallRun
+    {
+      std::size_t begin, end, cells;
+    };
+    std::vector<SmallRun> small_runs_;
+    std::vector<double>   block_rate_;
+    double                viscous_dissipation = 0;
+    double                max_eta_over_mu     = 0;
   };
 } // namespace fdem
 
