@@ -272,25 +272,50 @@ namespace fdem
         const unsigned int  i  = active[k];
         const unsigned int *nd = &node_list[4 * i];
         Kinematics          kin;
-        kinematics(nd, x, y, kin);
+        bool                have_kin = false;
         if (state[i] == intact_state)
           {
-            const IntactBond &bd = bonds[i];
+            const IntactReach &r  = reach[i];
+            const unsigned int a0 = nd[0], a1 = nd[1], b0 = nd[2], b1 = nd[3];
+            // Relative displacement d of each end's node pair (b - a).
+            const double d0x = x[b0] - x[a0], d0y = y[b0] - y[a0];
+            const double d1x = x[b1] - x[a1], d1y = y[b1] - y[a1];
+            // |o|, |s| <= |d|: an end with |d| <= min(o_p, s_p0) is inside
+            // the strength whatever the frame, so the frame (a square root
+            // and a division) and the rest of the bond's data are needed
+            // only beyond that radius.
+            const bool near = (d0x * d0x + d0y * d0y <= r.r2) &
+                              (d1x * d1x + d1y * d1y <= r.r2);
             // The strength test without data-dependent branches: in a
             // loaded body the signs of o and s are random from one interface
             // to the next, and mispredicted branches cost more than this.
             bool over = false;
-            if (grow)
-              for (unsigned int e = 0; e < 2; ++e)
-                over = over | (kin.o[e] > bd.o_p) |
-                       (std::abs(kin.s[e]) >
-                        bd.s_p0 + std::max(-kin.o[e], 0.) * bd.q);
+            if (grow && !near)
+              {
+                const IntactBond &bd = bonds[i];
+                kinematics(nd, x, y, kin);
+                have_kin = true;
+                for (unsigned int e = 0; e < 2; ++e)
+                  over = over | (kin.o[e] > bd.o_p) |
+                         (std::abs(kin.s[e]) >
+                          bd.s_p0 + std::max(-kin.o[e], 0.) * bd.q);
+              }
             if (!over)
               {
+                if (equal_penalties)
+                  {
+                    // k_n o n + k_t s t is k d in any orthonormal frame.
+                    put(i, nd, 0, r.k_n * d0x, r.k_n * d0y);
+                    put(i, nd, 1, r.k_n * d1x, r.k_n * d1y);
+                    continue;
+                  }
+                if (!have_kin)
+                  kinematics(nd, x, y, kin);
+                const double k_t = bonds[i].k_t;
                 for (unsigned int e = 0; e < 2; ++e)
                   {
-                    const double fo = bd.k_n * kin.o[e];
-                    const double fs = bd.k_t * kin.s[e];
+                    const double fo = r.k_n * kin.o[e];
+                    const double fs = k_t * kin.s[e];
                     put(i,
                         nd,
                         e,
@@ -303,6 +328,8 @@ namespace fdem
             // one end at least: the interface starts to soften.
             newly.push_back(i);
           }
+        if (!have_kin)
+          kinematics(nd, x, y, kin);
         double sg[2], ta[2];
         if (state[i] != intact_state && torn(nd, x, y, kin, length[i]))
           {

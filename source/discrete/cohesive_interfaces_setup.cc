@@ -202,11 +202,13 @@ namespace fdem
           {
             const double pt = fp.tangential_penalty_ratio * pn;
             const Law   &lw = laws[law_index];
-            bonds.push_back({0.5 * L * pn,
-                             0.5 * L * pt,
-                             breakable ? tensile.back() / pn : inf,
-                             breakable ? cohesion.back() / pt : inf,
-                             breakable ? pn * lw.tan_phi / pt : 0.});
+            const double o_p = breakable ? tensile.back() / pn : inf;
+            const double s_p = breakable ? cohesion.back() / pt : inf;
+            const double r   = std::min(o_p, s_p);
+            reach.push_back({0.5 * L * pn, r * r});
+            bonds.push_back(
+              {0.5 * L * pt, o_p, s_p, breakable ? pn * lw.tan_phi / pt : 0.});
+            equal_penalties = equal_penalties && pt == pn;
           }
           locations.push_back({body.index,
                                cell->active_cell_index(),

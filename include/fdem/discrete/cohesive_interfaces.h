@@ -256,14 +256,25 @@ namespace fdem
     std::vector<double>        cohesion;  // c [Pa]
     std::vector<unsigned int>  law;       // index into laws
     std::vector<unsigned char> state;
-    // Per interface, what the intact branch needs, in one stream:
-    // k_n = p_n L/2, k_t = p_t L/2, and the strength test
+    // Per interface, what the intact branch needs: k_n = p_n L/2 and
+    // r2 = min(o_p, s_p0)^2 in the stream every step reads (within that
+    // relative displacement of both node pairs an intact interface is inside
+    // its strength); k_t = p_t L/2 and the strength test
     // o > o_p or |s| > s_p0 + max(-o, 0) q with o_p = f_t/p_n,
-    // s_p0 = c/p_t, q = p_n tan(phi)/p_t (infinite strength: never).
+    // s_p0 = c/p_t, q = p_n tan(phi)/p_t (infinite strength: never) in one
+    // read only beyond that radius or with unequal penalties.
+    struct IntactReach
+    {
+      double k_n, r2;
+    };
     struct IntactBond
     {
-      double k_n, k_t, o_p, s_p0, q;
+      double k_t, o_p, s_p0, q;
     };
+    std::vector<IntactReach> reach;
+    // k_t == k_n at every interface (a tangential penalty ratio of 1, the
+    // default): the intact force is k_n d, no frame needed.
+    bool equal_penalties = true;
     std::vector<IntactBond> bonds;
     // Interfaces that are not broken: the loop of add_forces().
     std::vector<unsigned int> active;
