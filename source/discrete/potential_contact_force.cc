@@ -98,11 +98,13 @@ namespace fdem
     // the order of a serial loop; they are added below chunk by chunk, so
     // the forces are those of the serial loop, bit for bit, for any thread
     // count.
+    // (One chunk on one thread. Chunks beyond those of this step are let
+    // go: a chunk's lists keep what they held at their largest.)
     const std::size_t n_chunks =
-      (keys.size() + parallel::contact_chunk_size - 1) /
-      parallel::contact_chunk_size;
-    if (contact_chunks.size() < n_chunks)
-      contact_chunks.resize(n_chunks);
+      one_chunk ? 1 :
+                  (key_group.size() + parallel::contact_chunk_size - 1) /
+                    parallel::contact_chunk_size;
+    contact_chunks.resize(n_chunks);
     for (auto &c : contact_chunks)
       {
         c.adds.clear();
@@ -342,11 +344,22 @@ namespace fdem
           key_slot[k] = out.pend.size();
           out.pend.push_back(pd);
         }
+      // A list far larger than it now needs (its contacts have come
+      // apart, or the keys changed) gives back its memory.
+      const auto trim = [](auto &v) {
+        if (v.capacity() > 64 && v.capacity() > 4 * v.size())
+          v.shrink_to_fit();
+      };
+      trim(out.adds);
+      trim(out.wall_adds);
+      trim(out.removed);
+      trim(out.levers);
+      trim(out.pend);
     };
     // for_range hands the whole range to one call on one thread.
-    keys_per_chunk = one_chunk ? std::max<std::size_t>(keys.size(), 1) :
+    keys_per_chunk = one_chunk ? std::max<std::size_t>(key_group.size(), 1) :
                                  parallel::contact_chunk_size;
-    parallel::for_range(keys.size(), contacts, parallel::contact_chunk_size);
+    parallel::for_range(key_group.size(), contacts, parallel::contact_chunk_size);
 
     walls_.clear_step();
     for (auto &c : contact_chunks)
@@ -379,7 +392,7 @@ namespace fdem
     if (rigid_damping.enabled())
       {
         damped_contacts.clear();
-        for (std::size_t k = 0; k < keys.size(); ++k)
+        for (std::size_t k = 0; k < key_group.size(); ++k)
           {
             const Pending *p = pending_of(k);
             if (!p || !(p->normal > 0))
@@ -428,7 +441,7 @@ namespace fdem
     // The work of the tangential forces over the step, with the
     // new half-step velocities, less the change of the springs' energy, is
     // what friction (or the joint) dissipated.
-    for (unsigned int k = 0; k < keys.size(); ++k)
+    for (unsigned int k = 0; k < key_group.size(); ++k)
       {
         History       &h  = history[k];
         const double   E0 = h.k > 0 ? 0.5 * h.T * h.T / h.k : 0.;

@@ -11,9 +11,20 @@ namespace fdem
   PotentialContactForce::transfer(const CheckpointGroup &g, const bool loading)
   {
     search_.transfer(g.group("search"), loading);
-    transfer_member(g, loading, "key_owner", keys, &Key::owner);
-    transfer_member(g, loading, "key_cell", keys, &Key::cell);
-    transfer_member(g, loading, "key_group", keys, &Key::group);
+    {
+      // Each key's owner and cell follow from its triangle (after_load());
+      // the file keeps them as before.
+      std::vector<unsigned int> owner, cell;
+      if (!loading)
+        for (const unsigned int i : key_tri)
+          {
+            owner.push_back(search_.triangles()[i].owner);
+            cell.push_back(search_.triangles()[i].cell);
+          }
+      fdem::transfer(g, loading, "key_owner", owner);
+      fdem::transfer(g, loading, "key_cell", cell);
+      fdem::transfer(g, loading, "key_group", key_group);
+    }
     fdem::transfer(g, loading, "key_begin", key_begin);
     transfer_member(g, loading, "history_T", history, &History::T);
     transfer_member(g, loading, "history_a_max", history, &History::a_max);
@@ -59,8 +70,9 @@ namespace fdem
   void
   PotentialContactForce::after_load(const std::string &file)
   {
-    if (history.size() != keys.size() ||
-        key_begin.size() != (keys.empty() ? key_begin.size() : keys.size() + 1))
+    const std::size_t n_keys = key_group.size();
+    if (history.size() != n_keys ||
+        key_begin.size() != (n_keys == 0 ? key_begin.size() : n_keys + 1))
       throw InputError(file + ": bad contact state in the checkpoint");
     for (const auto &p : joint_points_)
       if (p.joint >= joints.size())
@@ -73,13 +85,13 @@ namespace fdem
     keys_for     = static_cast<unsigned long>(-1);
     // The contactor triangle of each key, from the restored candidates.
     const auto &cands = search_.candidates();
-    key_tri.resize(keys.size());
-    for (std::size_t k = 0; k < keys.size(); ++k)
+    key_tri.resize(n_keys);
+    for (std::size_t k = 0; k < n_keys; ++k)
       {
         if (key_begin[k] >= cands.size())
           throw InputError(file + ": bad contact keys in the checkpoint");
         key_tri[k] = cands[key_begin[k]].first;
       }
-    key_slot.assign(keys.size(), -1);
+    key_slot.assign(n_keys, -1);
   }
 } // namespace fdem

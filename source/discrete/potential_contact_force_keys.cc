@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 
@@ -156,19 +157,33 @@ namespace fdem
     // The histories carry over by key: contactor triangle and group of the
     // other. Triangles keep their index for good (crack faces are
     // appended, a restart restores the order), and both the old and the
-    // new keys come sorted by (triangle, group): a merge.
-    std::vector<Key>          old_keys    = std::move(keys);
-    std::vector<unsigned int> old_tri     = std::move(key_tri);
-    std::vector<History>      old_history = std::move(history);
-    keys.clear();
-    key_tri.clear();
-    key_begin.clear();
-    history.clear();
-    keys.reserve(cands.size());
+    // new keys come sorted by (triangle, group): a merge. Only histories
+    // that are not the initial one need carrying (most contacts of a
+    // cracking body touch nothing); they are copied out and the old
+    // arrays freed before the new ones are made, so that the key arrays,
+    // the largest of the contact, never exist twice.
+    struct Carried
+    {
+      unsigned int  tri;
+      std::uint64_t group;
+      History       h;
+    };
+    std::vector<Carried> carried;
+    const History        fresh;
+    for (std::size_t k = 0; k < history.size(); ++k)
+      if (std::memcmp(&history[k], &fresh, sizeof(History)) != 0)
+        carried.push_back({key_tri[k], key_group[k], history[k]});
+    std::vector<std::uint64_t>().swap(key_group);
+    std::vector<unsigned int>().swap(key_tri);
+    std::vector<unsigned int>().swap(key_begin);
+    std::vector<History>().swap(history);
+    std::vector<int>().swap(key_slot);
+    // As many keys as candidates at most.
+    key_group.reserve(cands.size());
     key_tri.reserve(cands.size());
     key_begin.reserve(cands.size() + 1);
     history.reserve(cands.size());
-    std::size_t   o      = 0; // merge position in the old keys
+    std::size_t   o      = 0; // merge position in the carried histories
     unsigned int  last_i = std::numeric_limits<unsigned int>::max();
     std::uint64_t last_g = 0;
     for (unsigned int q = 0; q < cands.size(); ++q)
@@ -177,24 +192,22 @@ namespace fdem
         const std::uint64_t g = tris[cands[q].second].group;
         if (i == last_i && g == last_g)
           continue;
-        last_i        = i;
-        last_g        = g;
-        const auto &c = tris[i];
-        const Key   key{c.owner, c.cell, g};
-        keys.push_back(key);
+        last_i = i;
+        last_g = g;
+        key_group.push_back(g);
         key_tri.push_back(i);
         key_begin.push_back(q);
-        while (o < old_keys.size() &&
-               (old_tri[o] < i ||
-                (old_tri[o] == i && old_keys[o].group < key.group)))
+        while (o < carried.size() &&
+               (carried[o].tri < i ||
+                (carried[o].tri == i && carried[o].group < g)))
           ++o;
-        history.push_back(o < old_keys.size() && old_tri[o] == i &&
-                              old_keys[o].group == key.group ?
-                            old_history[o] :
+        history.push_back(o < carried.size() && carried[o].tri == i &&
+                              carried[o].group == g ?
+                            carried[o].h :
                             History());
       }
     key_begin.push_back(cands.size());
-    key_slot.assign(keys.size(), -1);
+    key_slot.assign(key_group.size(), -1);
   }
 
 } // namespace fdem

@@ -235,11 +235,6 @@ namespace fdem
     after_load(const std::string &file);
 
     bool settling_ = false;
-    struct Key
-    {
-      unsigned int  owner, cell;
-      std::uint64_t group;
-    };
     struct History
     {
       double T     = 0; // tangential force [N/m], along the contact tangent
@@ -297,8 +292,10 @@ namespace fdem
     unsigned long              prepared_for = static_cast<unsigned long>(-1);
     unsigned long              keys_for     = static_cast<unsigned long>(-1);
 
-    // Contacts: runs of candidates with the same first triangle and group.
-    std::vector<Key>          keys;
+    // Contacts: runs of candidates with the same first triangle and group
+    // of the other triangles; per contact that group (with the triangle,
+    // key_tri, its key).
+    std::vector<std::uint64_t> key_group;
     std::vector<unsigned int> key_begin; // into candidates, n_keys + 1
     // The contactor triangle of each key (keys come sorted by triangle,
     // then group).
