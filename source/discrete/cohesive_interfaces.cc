@@ -284,8 +284,8 @@ namespace fdem
             // the strength whatever the frame, so the frame (a square root
             // and a division) and the rest of the bond's data are needed
             // only beyond that radius.
-            const bool near = (d0x * d0x + d0y * d0y <= r.r2) &
-                              (d1x * d1x + d1y * d1y <= r.r2);
+            const bool near =
+              (d0x * d0x + d0y * d0y <= r.r2) & (d1x * d1x + d1y * d1y <= r.r2);
             // The strength test without data-dependent branches: in a
             // loaded body the signs of o and s are random from one interface
             // to the next, and mispredicted branches cost more than this.

@@ -200,8 +200,8 @@ namespace fdem
           law.push_back(law_index);
           state.push_back(intact_state);
           {
-            const double pt = fp.tangential_penalty_ratio * pn;
-            const Law   &lw = laws[law_index];
+            const double pt  = fp.tangential_penalty_ratio * pn;
+            const Law   &lw  = laws[law_index];
             const double o_p = breakable ? tensile.back() / pn : inf;
             const double s_p = breakable ? cohesion.back() / pt : inf;
             const double r   = std::min(o_p, s_p);

@@ -238,6 +238,7 @@ namespace fdem
             continue;
           Pending pd;
           pd.joint_point = jp;
+          pd.tri         = ci;
           const Law &law = laws[tc.owner * n_owners + other];
           out.active_pairs += pf.size();
           const double Nn = std::sqrt(N[0] * N[0] + N[1] * N[1]);
@@ -359,7 +360,9 @@ namespace fdem
     // for_range hands the whole range to one call on one thread.
     keys_per_chunk = one_chunk ? std::max<std::size_t>(key_group.size(), 1) :
                                  parallel::contact_chunk_size;
-    parallel::for_range(key_group.size(), contacts, parallel::contact_chunk_size);
+    parallel::for_range(key_group.size(),
+                        contacts,
+                        parallel::contact_chunk_size);
 
     walls_.clear_step();
     for (auto &c : contact_chunks)
@@ -392,38 +395,38 @@ namespace fdem
     if (rigid_damping.enabled())
       {
         damped_contacts.clear();
-        for (std::size_t k = 0; k < key_group.size(); ++k)
-          {
-            const Pending *p = pending_of(k);
-            if (!p || !(p->normal > 0))
-              continue;
-            const Pending &pd  = *p;
-            const auto    &tc  = tris[key_tri[k]];
-            const Law     &law = laws[tc.owner * n_owners + pd.other];
-            RigidBodyContactDamping::Contact c;
-            c.node_c  = tc.point[0];
-            c.node_t  = pd.node_t;
-            c.owner_c = tc.owner;
-            c.owner_t = pd.other;
-            for (unsigned int d = 0; d < 2; ++d)
-              {
-                c.P[d]  = pd.P[d];
-                c.n[d]  = pd.n[d];
-                c.t[d]  = pd.t[d];
-                c.vc[d] = pd.vc[d];
-                c.vt[d] = pd.vt[d];
-              }
-            c.N    = pd.normal;
-            c.T    = pd.h.T;
-            c.Tmax = pd.Tmax;
-            c.kt   = pd.h.k;
-            // (No brake while the initial state settles: settling().)
-            c.restitution      = settling_ ? 1. : law.restitution;
-            c.tangential_ratio = law.tangential_damping;
-            c.lever_begin      = pd.begin;
-            c.lever_end        = pd.end;
-            damped_contacts.push_back(c);
-          }
+        // The chunks' active contacts in key order.
+        for (const auto &chunk : contact_chunks)
+          for (const Pending &pd : chunk.pend)
+            {
+              if (!(pd.normal > 0))
+                continue;
+              const auto &tc  = tris[pd.tri];
+              const Law  &law = laws[tc.owner * n_owners + pd.other];
+              RigidBodyContactDamping::Contact c;
+              c.node_c  = tc.point[0];
+              c.node_t  = pd.node_t;
+              c.owner_c = tc.owner;
+              c.owner_t = pd.other;
+              for (unsigned int d = 0; d < 2; ++d)
+                {
+                  c.P[d]  = pd.P[d];
+                  c.n[d]  = pd.n[d];
+                  c.t[d]  = pd.t[d];
+                  c.vc[d] = pd.vc[d];
+                  c.vt[d] = pd.vt[d];
+                }
+              c.N    = pd.normal;
+              c.T    = pd.h.T;
+              c.Tmax = pd.Tmax;
+              c.kt   = pd.h.k;
+              // (No brake while the initial state settles: settling().)
+              c.restitution      = settling_ ? 1. : law.restitution;
+              c.tangential_ratio = law.tangential_damping;
+              c.lever_begin      = pd.begin;
+              c.lever_end        = pd.end;
+              damped_contacts.push_back(c);
+            }
         rigid_damping.add_forces(s, dt, damped_contacts, levers);
       }
     seconds_total +=

@@ -197,9 +197,9 @@ namespace fdem
         key_group.push_back(g);
         key_tri.push_back(i);
         key_begin.push_back(q);
-        while (o < carried.size() &&
-               (carried[o].tri < i ||
-                (carried[o].tri == i && carried[o].group < g)))
+        while (
+          o < carried.size() &&
+          (carried[o].tri < i || (carried[o].tri == i && carried[o].group < g)))
           ++o;
         history.push_back(o < carried.size() && carried[o].tri == i &&
                               carried[o].group == g ?

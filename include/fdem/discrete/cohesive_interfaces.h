@@ -274,7 +274,7 @@ namespace fdem
     std::vector<IntactReach> reach;
     // k_t == k_n at every interface (a tangential penalty ratio of 1, the
     // default): the intact force is k_n d, no frame needed.
-    bool equal_penalties = true;
+    bool                    equal_penalties = true;
     std::vector<IntactBond> bonds;
     // Interfaces that are not broken: the loop of add_forces().
     std::vector<unsigned int> active;

@@ -262,6 +262,7 @@ namespace fdem
       unsigned int begin = 0, end = 0; // into levers
       double       normal      = 0;
       int          joint_point = -1;
+      unsigned int tri         = 0; // the contactor triangle
     };
 
     void
@@ -296,7 +297,7 @@ namespace fdem
     // of the other triangles; per contact that group (with the triangle,
     // key_tri, its key).
     std::vector<std::uint64_t> key_group;
-    std::vector<unsigned int> key_begin; // into candidates, n_keys + 1
+    std::vector<unsigned int>  key_begin; // into candidates, n_keys + 1
     // The contactor triangle of each key (keys come sorted by triangle,
     // then group).
     std::vector<unsigned int> key_tri;
