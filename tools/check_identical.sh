@@ -14,7 +14,8 @@
 # "planar_slide rockfall brazilian_disc") names the scene files of prm/;
 # CSV_INTERVAL, if set, replaces the scenes' 'Output/CSV interval' (0: a row
 # every step). Each scene is run from a copy of prm/ into its own folder per
-# binary, on one thread each, the two binaries side by side; the CSV series
+# binary, on one thread each (THREADS=N: N threads each), the two
+# binaries side by side; the CSV series
 # (energy.csv first), the PVD collections and the VTU snapshots are compared
 # with cmp (deal.II's VTU/PVD files without their time-stamp comment).
 # RESTART=1 also runs NEW_FDEM to half the steps and continues it with
@@ -22,7 +23,7 @@
 # Exit code 0 if all are identical, 1 otherwise.
 set -uo pipefail
 if [ $# -lt 2 ]; then
-  sed -n '2,21p' "$0"
+  sed -n '2,23p' "$0"
   exit 2
 fi
 old=$(readlink -f "$1")
@@ -60,7 +61,7 @@ for scene in $scenes; do
       echo "end"
     } >"$work/prm/check_${scene}_$side.prm"
     (cd "$work" && /usr/bin/time -f "$scene $side: %e s" \
-      "$bin" --threads 1 --overwrite "prm/check_${scene}_$side.prm" \
+      "$bin" --threads "${THREADS:-1}" --overwrite "prm/check_${scene}_$side.prm" \
       >"$work/$scene.$side.log" 2>&1; echo $? >"$work/$scene.$side.rc") &
   done
   wait

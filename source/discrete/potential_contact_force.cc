@@ -89,7 +89,14 @@ namespace fdem
               fy[p] += gy;
             }
           else
-            out.adds.push_back({p, gx, gy});
+            {
+              // Written in place: a record built on the stack and copied
+              // in stalled on its store forwarding (perf annotate).
+              NodalAdd &a = out.adds.emplace_back();
+              a.node      = p;
+              a.gx        = gx;
+              a.gy        = gy;
+            }
         }
     };
 
@@ -312,8 +319,14 @@ namespace fdem
                 [&](const unsigned int p, const double gx, const double gy) {
                   add(out, p, gx, gy);
                   if (wall >= 0 && p < nn)
-                    out.wall_adds.push_back(
-                      {p, unsigned(wall), gx, gy, gx * s.vx[p] + gy * s.vy[p]});
+                    {
+                      WallAdd &w  = out.wall_adds.emplace_back();
+                      w.node      = p;
+                      w.wall      = unsigned(wall);
+                      w.gx        = gx;
+                      w.gy        = gy;
+                      w.power_old = gx * s.vx[p] + gy * s.vy[p];
+                    }
                 };
               for (unsigned int i = 0; i < 6; ++i)
                 {
@@ -323,8 +336,11 @@ namespace fdem
                     {
                       const double gx = (1 - scale) * r.f[i][0],
                                    gy = (1 - scale) * r.f[i][1];
-                      out.removed.push_back(
-                        {p, gx, gy, gx * s.vx[p] + gy * s.vy[p]});
+                      NodalForce &f   = out.removed.emplace_back();
+                      f.node          = p;
+                      f.gx            = gx;
+                      f.gy            = gy;
+                      f.power_old     = gx * s.vx[p] + gy * s.vy[p];
                     }
                 }
               // Tangential forces at the pair's point, on c through its
@@ -336,9 +352,17 @@ namespace fdem
                   add_w(tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
                   add_w(tt.point[i], -r.bt[i] * gx, -r.bt[i] * gy);
                   if (tc.point[i] < nn)
-                    out.levers.push_back({tc.point[i], om * r.bc[i]});
+                    {
+                      auto &l  = out.levers.emplace_back();
+                      l.first  = tc.point[i];
+                      l.second = om * r.bc[i];
+                    }
                   if (tt.point[i] < nn)
-                    out.levers.push_back({tt.point[i], -om * r.bt[i]});
+                    {
+                      auto &l  = out.levers.emplace_back();
+                      l.first  = tt.point[i];
+                      l.second = -om * r.bt[i];
+                    }
                 }
             }
           pd.end      = out.levers.size();
