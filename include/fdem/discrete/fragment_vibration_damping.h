@@ -59,7 +59,8 @@ namespace fdem
     const std::vector<char>          *exempt    = nullptr;
     std::vector<double>               ratio; // per free fragment
     std::vector<FreeFragments::Rigid> rigid;
-    std::vector<double>               force; // per free node (x, y)
+    std::vector<char>                 damped; // per fragment, this step
+    std::vector<double>               force;  // per free node (x, y)
     double                            power_old = 0, last_dt = 0;
     double                            dissipated = 0;
   };

@@ -78,6 +78,10 @@ namespace fdem
       return omega1[f];
     }
 
+    // Fragments per work item of the per-fragment loops (a fragment of
+    // the rubble has 25 nodes).
+    static constexpr std::size_t fragments_per_chunk = 64;
+
     struct Rigid
     {
       double M = 0, I = 0, x = 0, y = 0, vx = 0, vy = 0, omega = 0;
