@@ -8,6 +8,28 @@ namespace fdem
 {
   namespace
   {
+    // body(f) for the fragments f < n with want[f] (all if want is empty),
+    // on the threads, fragment by fragment: each fragment's sums are one
+    // thread's, in its node order, the same for any thread count.
+    template <typename Body>
+    void
+    for_wanted(const std::size_t        n,
+               const std::vector<char> &want,
+               const Body              &body)
+    {
+      parallel::for_range(
+        n,
+        [&](const std::size_t f0, const std::size_t f1) {
+          for (std::size_t f = f0; f < f1; ++f)
+            if (want.empty() || want[f])
+              body(f);
+        },
+        FreeFragments::fragments_per_chunk);
+    }
+  } // namespace
+
+  namespace
+  {
     // The distinct labels in ascending order and each node's rank among
     // them. Labels are cell indices over the scene, so a table by label is
     // about the size of the node arrays; a scene with larger labels gets
@@ -116,46 +138,36 @@ namespace fdem
                               std::vector<Rigid>      &out) const
   {
     out.resize(labels.size());
-    // Each fragment summed by one thread, in its node order: the same for
-    // any thread count.
-    parallel::for_range(
-      labels.size(),
-      [&](const std::size_t f0, const std::size_t f1) {
-        for (std::size_t f = f0; f < f1; ++f)
-          {
-            if (!want.empty() && !want[f])
-              continue;
-            // Moments about the first node (one pass; no cancellation for a
-            // fragment far from the origin).
-            const unsigned int i0 = nodes_[begin_[f]];
-            const double       ox = s.x[i0], oy = s.y[i0];
-            double M = 0, mx = 0, my = 0, px = 0, py = 0, mr2 = 0, l = 0;
-            for (unsigned int k = begin_[f]; k < begin_[f + 1]; ++k)
-              {
-                const unsigned int i = nodes_[k];
-                const double       m = s.mass[i];
-                const double       x = s.x[i] - ox, y = s.y[i] - oy;
-                M += m;
-                mx += m * x;
-                my += m * y;
-                px += m * s.vx[i];
-                py += m * s.vy[i];
-                mr2 += m * (x * x + y * y);
-                l += m * (x * s.vy[i] - y * s.vx[i]);
-              }
-            auto &r         = out[f];
-            r.M             = M;
-            r.vx            = px / M;
-            r.vy            = py / M;
-            const double cx = mx / M, cy = my / M;
-            r.x = ox + cx;
-            r.y = oy + cy;
-            // Parallel axes: about the centre of mass.
-            r.I     = mr2 - M * (cx * cx + cy * cy);
-            r.omega = r.I > 0 ? (l - (cx * py - cy * px)) / r.I : 0;
-          }
-      },
-      fragments_per_chunk);
+    for_wanted(labels.size(), want, [&](const std::size_t f) {
+      // Moments about the first node (one pass; no cancellation for a
+      // fragment far from the origin).
+      const unsigned int i0 = nodes_[begin_[f]];
+      const double       ox = s.x[i0], oy = s.y[i0];
+      double             M = 0, mx = 0, my = 0, px = 0, py = 0, mr2 = 0, l = 0;
+      for (unsigned int k = begin_[f]; k < begin_[f + 1]; ++k)
+        {
+          const unsigned int i = nodes_[k];
+          const double       m = s.mass[i];
+          const double       x = s.x[i] - ox, y = s.y[i] - oy;
+          M += m;
+          mx += m * x;
+          my += m * y;
+          px += m * s.vx[i];
+          py += m * s.vy[i];
+          mr2 += m * (x * x + y * y);
+          l += m * (x * s.vy[i] - y * s.vx[i]);
+        }
+      auto &r         = out[f];
+      r.M             = M;
+      r.vx            = px / M;
+      r.vy            = py / M;
+      const double cx = mx / M, cy = my / M;
+      r.x = ox + cx;
+      r.y = oy + cy;
+      // Parallel axes: about the centre of mass.
+      r.I     = mr2 - M * (cx * cx + cy * cy);
+      r.omega = r.I > 0 ? (l - (cx * py - cy * px)) / r.I : 0;
+    });
   }
 
   void
@@ -163,27 +175,19 @@ namespace fdem
                                const std::vector<char> &want,
                                std::vector<Rigid>      &out) const
   {
-    parallel::for_range(
-      labels.size(),
-      [&](const std::size_t f0, const std::size_t f1) {
-        for (std::size_t f = f0; f < f1; ++f)
-          {
-            if (!want.empty() && !want[f])
-              continue;
-            auto  &r    = out[f];
-            double F[2] = {0, 0}, tau = 0;
-            for (unsigned int k = begin_[f]; k < begin_[f + 1]; ++k)
-              {
-                const unsigned int i = nodes_[k];
-                F[0] += s.fx[i];
-                F[1] += s.fy[i];
-                tau += (s.x[i] - r.x) * s.fy[i] - (s.y[i] - r.y) * s.fx[i];
-              }
-            r.ax    = F[0] / r.M;
-            r.ay    = F[1] / r.M;
-            r.alpha = r.I > 0 ? tau / r.I : 0;
-          }
-      },
-      fragments_per_chunk);
+    for_wanted(labels.size(), want, [&](const std::size_t f) {
+      auto  &r    = out[f];
+      double F[2] = {0, 0}, tau = 0;
+      for (unsigned int k = begin_[f]; k < begin_[f + 1]; ++k)
+        {
+          const unsigned int i = nodes_[k];
+          F[0] += s.fx[i];
+          F[1] += s.fy[i];
+          tau += (s.x[i] - r.x) * s.fy[i] - (s.y[i] - r.y) * s.fx[i];
+        }
+      r.ax    = F[0] / r.M;
+      r.ay    = F[1] / r.M;
+      r.alpha = r.I > 0 ? tau / r.I : 0;
+    });
   }
 } // namespace fdem
