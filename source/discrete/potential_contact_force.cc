@@ -107,11 +107,10 @@ namespace fdem
     // count.
     // (One chunk on one thread. Chunks beyond those of this step are let
     // go: a chunk's lists keep what they held at their largest.)
-    const std::size_t n_chunks =
-      one_chunk ? 1 :
-                  (key_group.size() + parallel::contact_chunk_size - 1) /
-                    parallel::contact_chunk_size;
-    contact_chunks.resize(n_chunks);
+    const std::size_t n_keys = key_group.size();
+    keys_per_chunk           = one_chunk ? std::max<std::size_t>(n_keys, 1) :
+                                           parallel::contact_chunk_size;
+    contact_chunks.resize((n_keys + keys_per_chunk - 1) / keys_per_chunk);
     for (auto &c : contact_chunks)
       {
         c.adds.clear();
@@ -382,11 +381,7 @@ namespace fdem
       trim(out.pend);
     };
     // for_range hands the whole range to one call on one thread.
-    keys_per_chunk = one_chunk ? std::max<std::size_t>(key_group.size(), 1) :
-                                 parallel::contact_chunk_size;
-    parallel::for_range(key_group.size(),
-                        contacts,
-                        parallel::contact_chunk_size);
+    parallel::for_range(n_keys, contacts, keys_per_chunk);
 
     walls_.clear_step();
     for (auto &c : contact_chunks)
