@@ -160,10 +160,14 @@ namespace
               << "; h_near = " << 5.0 * f << "; h_far = " << 12.0 * f << ";\n";
         geo << "Include \"" FDEM_SOURCE_DIR "/prm/" << kind << ".geo\";\n";
         geo.close();
+        // The cost of a step on the physical masses: the scene's mass
+        // scaling target is for its own mesh, not for the scaled ones.
         prm = "include " FDEM_SOURCE_DIR "/prm/" + kind +
               ".prm\n"
               "subsection Scene\n set Mesh file = " +
-              here + "bench_" + kind + ".geo" + "\nend\n";
+              here + "bench_" + kind + ".geo" +
+              "\nend\n"
+              "subsection Time\n set Mass scaling step = 0\nend\n";
       }
     else
       throw std::runtime_error("fdem_bench: unknown scene " + kind);

@@ -294,6 +294,8 @@ namespace
               << "fdem: time step " << sim.time_step() << " s (stable limit "
               << sim.stable_time_step() << " s), end time " << prm.time.end_time
               << " s\n";
+    if (const auto ms = sim.mass_scaling_summary(); !ms.empty())
+      std::cout << "fdem: " << ms << "\n";
     return finish(sim, prm);
   }
 

@@ -89,6 +89,7 @@ subsection Scene
 end
 subsection Time
   set End time = {WINDOW[1] + 0.1}
+  set Mass scaling step = 0
 end
 subsection Boundary bottom
   subsection Ground motion x

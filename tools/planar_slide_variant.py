@@ -3,7 +3,7 @@
 joint slip at 2 s, 10 s and at the end.
 
 usage: /usr/bin/python3 tools/planar_slide_variant.py FDEM NAME CASE \
-           [H_BLOCK H_NEAR H_FAR] [SAFETY]
+           [H_BLOCK H_NEAR H_FAR] [SAFETY] [MASS_SCALING]
 
 CASE: degrading (the scene as it is: phi_p 40 -> phi_r 20), constant
 (phi_r = phi_p = 40, 14 s, result 3), glued (phi 80: the block cannot slide,
@@ -24,9 +24,12 @@ SCENE_MESH = ["1.5", "2.5", "6.0"]  # prm/planar_slide.geo's own sizes
 
 
 def write_scene(name, case, mesh=None, safety=None, end_time=None,
-                work="output/variants", extra=""):
+                work="output/variants", extra="", mass_scaling=0):
     """Writes output/variants/NAME.prm (and its .geo); returns the .prm.
-    MESH: h_block, h_near, h_far [, h_toe] (prm/planar_slide.geo)."""
+    MESH: h_block, h_near, h_far [, h_toe] (prm/planar_slide.geo).
+    MASS_SCALING: 'Time/Mass scaling step' [s]; 0 (the default) runs on the
+    physical masses, as mesh studies should (the scene's own target is for
+    its own mesh, and a finer one would be refused)."""
     mesh = mesh or SCENE_MESH
     work = os.path.abspath(work)
     os.makedirs(work, exist_ok=True)
@@ -49,6 +52,7 @@ def write_scene(name, case, mesh=None, safety=None, end_time=None,
         text += f"  set End time = {end_time}\n"
     if safety:
         text += f"  set Safety factor = {safety}\n"
+    text += f"  set Mass scaling step = {mass_scaling}\n"
     text += "end\n"
     phi = {"constant": (40, 40), "glued": (80, 80)}.get(case)
     if phi:
@@ -124,7 +128,8 @@ def main():
     fdem, name, case = sys.argv[1:4]
     mesh = sys.argv[4:7] if len(sys.argv) >= 7 else SCENE_MESH
     safety = sys.argv[7] if len(sys.argv) >= 8 else None
-    prm = write_scene(name, case, mesh, safety)
+    scaling = sys.argv[8] if len(sys.argv) >= 9 else 0
+    prm = write_scene(name, case, mesh, safety, mass_scaling=scaling)
     wall, done = run(fdem, prm)
     sys.stdout.write(done.stdout)
     sys.stderr.write(done.stderr)

@@ -78,6 +78,19 @@ namespace fdem
   double
   PotentialContactForce::eigenvalue_bound(const NodalState &s) const
   {
+    std::vector<double> k(s.n_nodes(), 0.);
+    add_stiffness_bound(s, k);
+    double lambda = 0;
+    for (std::size_t i = 0; i < std::min(k.size(), s.n_nodes()); ++i)
+      if (k[i] > 0)
+        lambda = std::max(lambda, k[i] * s.inv_mass[i]);
+    return lambda;
+  }
+
+  void
+  PotentialContactForce::add_stiffness_bound(const NodalState    &s,
+                                             std::vector<double> &k) const
+  {
     // A node pressed a distance d into a triangle of altitude h takes
     // p L d / h from its own free edges (L their length) and about as much
     // from the target's edges inside its cells; a node between two contacts
@@ -87,13 +100,15 @@ namespace fdem
     const auto        &tris = search_.triangles();
     const unsigned int nn   = search_.n_nodes_total();
     if (tris.empty() || n_owners == 0)
-      return 0;
+      return;
     // One group only (a single body, no walls): nothing can ever touch.
     bool several = false;
     for (const auto &t : tris)
       several = several || t.group != tris.front().group;
     if (!several)
-      return 0;
+      return;
+    if (k.size() < nn)
+      k.resize(nn, 0.);
     double h_min = std::numeric_limits<double>::max();
     for (const auto &t : tris)
       {
@@ -121,7 +136,6 @@ namespace fdem
     for (const auto &J : joints)
       for (const unsigned int o : {J.owner_a, J.owner_b})
         joint_pt[o] = std::max(joint_pt[o], J.law.tangential_penalty);
-    std::vector<double> k(nn, 0.);
     for (const auto &t : tris)
       {
         if (t.rigid)
@@ -137,11 +151,6 @@ namespace fdem
             k[b] += ke;
           }
       }
-    double lambda = 0;
-    for (unsigned int i = 0; i < nn; ++i)
-      if (k[i] > 0)
-        lambda = std::max(lambda, k[i] * s.inv_mass[i]);
-    return lambda;
   }
 
   void

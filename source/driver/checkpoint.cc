@@ -81,6 +81,15 @@ namespace fdem
     transfer(g, loading, "energy scale", energy_scale);
     transfer(g, loading, "x_start", x_start);
     transfer(g, loading, "y_start", y_start);
+    // The inertia of the run: the selective mass scaling's masses (a
+    // checkpoint written before it had the physical ones, set up anew).
+    if (!loading || g.exists("mass"))
+      {
+        transfer(g, loading, "mass", s.mass);
+        if (loading && s.mass.size() == s.n_nodes())
+          for (std::size_t i = 0; i < s.n_nodes(); ++i)
+            s.inv_mass[i] = 1 / s.mass[i];
+      }
   }
 
   void
@@ -180,8 +189,15 @@ namespace fdem
                            c->name() + " of this scene (set up differently?)");
         c->transfer(g.group(c->name()), true);
       }
-    for (const auto *v :
-         {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &m.x_start, &m.y_start})
+    for (const auto *v : {&s.x,
+                          &s.y,
+                          &s.vx,
+                          &s.vy,
+                          &s.fx,
+                          &s.fy,
+                          &s.mass,
+                          &m.x_start,
+                          &m.y_start})
       if (v->size() != s.n_nodes())
         throw InputError(file + ": the nodal arrays of the checkpoint do "
                                 "not match the scene");

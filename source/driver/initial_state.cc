@@ -180,7 +180,11 @@ namespace fdem
       }
     for (const auto *c : integrator.contributors)
       lambda += c->eigenvalue_bound(s);
-    dt_stable = integrator.critical_time_step(lambda);
+    dt_stable               = integrator.critical_time_step(lambda);
+    scaling.target          = prm.time.mass_scaling_step;
+    scaling.physical_stable = dt_stable;
+    if (scaling.target > 0 && dt_stable < scaling.target)
+      scale_masses_to_step(scaling.target);
     if (prm.time.time_step > 0)
       {
         if (prm.time.time_step > dt_stable)
@@ -204,6 +208,124 @@ namespace fdem
       }
     else
       dt = prm.time.safety_factor * dt_stable;
+  }
+
+  // Selective mass scaling of the run ('Time/Mass scaling step' T). Node
+  // i's own frequency is about omega_i^2 = (2 K_ii + k_i) / m_i: K_ii from
+  // diagonal_stiffness (2 K_ii about its row sum), k_i the contributors'
+  // bounds for contacts that may form (add_stiffness_bound, which the
+  // stable step adds too). A node whose own step 2 / omega_i is below T
+  // gets the mass (2 K_ii + k_i) T^2 / 4 that brings it to T. The weights
+  // were set from the physical masses before (Gravity::set_body), so the
+  // added mass is inertia only. The nodal steps only estimate the stable
+  // step of the system (the couplings), so the stable step is found again
+  // by the power iteration on the scaled masses, and the nodal target
+  // raised by the shortfall until it is reached (at most 12 rounds).
+  void
+  Simulation::Impl::scale_masses_to_step(const double target)
+  {
+    auto D = integrator.diagonal_stiffness(s, 16);
+    {
+      std::vector<double> k(s.n_nodes(), 0.);
+      for (const auto *c : integrator.contributors)
+        c->add_stiffness_bound(s, k);
+      for (std::size_t i = 0; i < D.size(); ++i)
+        D[i] = 2 * D[i] + k[i];
+    }
+    const auto   physical = s.mass;
+    double       nodal    = target;
+    double       reached  = dt_stable;
+    unsigned int rounds   = 0;
+    for (; rounds < 12 && reached < target * (1 - 1e-3); ++rounds)
+      {
+        for (std::size_t i = 0; i < D.size(); ++i)
+          {
+            s.mass[i] = physical[i];
+            if (D[i] > 0 && physical[i] > 0)
+              s.mass[i] = std::max(physical[i], 0.25 * D[i] * nodal * nodal);
+            s.inv_mass[i] = 1 / s.mass[i];
+          }
+        double lambda = integrator.max_eigenvalue(s);
+        for (const auto *c : integrator.contributors)
+          lambda += c->eigenvalue_bound(s);
+        reached = integrator.critical_time_step(lambda);
+        if (!(reached > 0) || !std::isfinite(reached))
+          break;
+        nodal *= std::min(2., target / reached);
+      }
+    scaling.nodes = 0;
+    scaling.added.assign(bodies.size(), 0.);
+    scaling.mass.assign(bodies.size(), 0.);
+    for (const auto &b : bodies)
+      for (unsigned int k = 0; k < b->n_nodes; ++k)
+        {
+          const unsigned int i = b->first_node + k;
+          scaling.mass[b->index] += physical[i];
+          scaling.added[b->index] += s.mass[i] - physical[i];
+          scaling.nodes += s.mass[i] > physical[i];
+        }
+    std::ostringstream msg;
+    msg << prm.file << ": 'Time/Mass scaling step' = " << target << " s";
+    bool over = !(reached > 0) || !std::isfinite(reached) ||
+                reached < target * (1 - 1e-3);
+    if (over)
+      msg << " is not reached by mass scaling (the stable step is " << reached
+          << " s after " << rounds
+          << " rounds: what limits it does not depend on the masses, e.g. "
+             "the contact penalty's bound)";
+    for (const auto &b : bodies)
+      {
+        const unsigned int j = b->index;
+        if (scaling.mass[j] > 0 &&
+            scaling.added[j] > prm.time.mass_scaling_limit * scaling.mass[j])
+          {
+            msg << (over ? "; " : " ") << "would add " << scaling.added[j]
+                << " kg/m to body '" << b->parameters.name << "', "
+                << 100 * scaling.added[j] / scaling.mass[j]
+                << " % of its mass, above 'Time/Mass scaling limit' = "
+                << prm.time.mass_scaling_limit;
+            over = true;
+          }
+      }
+    if (over)
+      {
+        s.mass = physical;
+        for (std::size_t i = 0; i < s.n_nodes(); ++i)
+          s.inv_mass[i] = 1 / s.mass[i];
+        throw InputError(msg.str() +
+                         ": use a smaller step, or remesh the small elements");
+      }
+    dt_stable = reached;
+  }
+
+  std::string
+  Simulation::mass_scaling_summary() const
+  {
+    const auto &ms = impl->scaling;
+    if (ms.target == 0)
+      return "";
+    std::ostringstream out;
+    if (ms.added.empty())
+      {
+        out << "mass scaling: not needed, the stable step "
+            << ms.physical_stable << " s is at or above the target "
+            << ms.target << " s";
+        return out.str();
+      }
+    out << "mass scaling: stable step " << ms.physical_stable << " s -> "
+        << impl->dt_stable << " s; " << ms.nodes
+        << " nodes heavier, added inertia";
+    const char *sep = " ";
+    for (const auto &b : impl->bodies)
+      if (ms.added[b->index] > 0)
+        {
+          out << sep << 100 * ms.added[b->index] / ms.mass[b->index]
+              << " % of '" << b->parameters.name << "'";
+          sep = ", ";
+        }
+    if (ms.nodes == 0)
+      out << " none";
+    return out.str();
   }
 
   void

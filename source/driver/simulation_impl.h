@@ -75,8 +75,17 @@ namespace fdem
     // probes.csv).
     std::vector<unsigned int> probe_nodes;
 
-    double dt           = 0;
-    double dt_stable    = 0;
+    double dt        = 0;
+    double dt_stable = 0;
+    // What the selective mass scaling did ('Time/Mass scaling step'; its
+    // masses are in the checkpoint).
+    struct MassScaling
+    {
+      double              target          = 0;
+      double              physical_stable = 0;
+      unsigned long       nodes           = 0;
+      std::vector<double> added, mass; // per body [kg/m]
+    } scaling;
     double energy0      = 0;
     double energy_scale = 0;
     // Below this energy the balance error is round-off: the strain energy
@@ -154,6 +163,9 @@ namespace fdem
     // Fictitious masses for the relaxation; returns its step.
     double
     scale_masses_for_relaxation();
+    // Selective mass scaling of the run to the stable step target.
+    void
+    scale_masses_to_step(double target);
 
     // One step of the integrator, then the free surfaces that broken
     // interfaces opened are handed to the contact search

@@ -166,6 +166,25 @@ namespace fdem
                       "0.5",
                       Double(1e-6, 1),
                       "Automatic step as a fraction of the stable limit [-].");
+    prm.declare_entry(
+      "Mass scaling step",
+      "0",
+      Double(0),
+      "Selective mass scaling, as in explicit codes: the stable step the "
+      "run should reach [s]; 0 is off. The nodes whose own stable step "
+      "2 sqrt(m / (2 K_ii)) is below it (a refined toe, a sliver, the "
+      "stiff cohesive bonds of small elements) get the inertia that brings "
+      "them to it. The added mass has no weight: the static state and the "
+      "loads do not change, only the inertia of those nodes, whose own "
+      "frequencies lie far above those of the scene's motion. The added "
+      "inertia of each body is printed; see 'Mass scaling limit'.");
+    prm.declare_entry(
+      "Mass scaling limit",
+      "0.01",
+      Double(0, 1),
+      "Largest inertia that 'Mass scaling step' may add to a body, as a "
+      "fraction of the body's mass [-]; a scene that needs more is "
+      "refused (a smaller step, or a mesh without the small elements).");
     prm.declare_entry("Maximum number of steps",
                       "1000000000",
                       Integer(1),
@@ -221,13 +240,15 @@ namespace fdem
   TimeParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Time");
-    end_time         = prm.get_double("End time");
-    time_step        = prm.get_double("Time step");
-    safety_factor    = prm.get_double("Safety factor");
-    max_steps        = prm.get_integer("Maximum number of steps");
-    check_interval   = prm.get_integer("Check interval");
-    energy_tolerance = prm.get_double("Energy tolerance");
-    overlap_limit    = prm.get_double("Overlap limit");
+    end_time           = prm.get_double("End time");
+    time_step          = prm.get_double("Time step");
+    safety_factor      = prm.get_double("Safety factor");
+    mass_scaling_step  = prm.get_double("Mass scaling step");
+    mass_scaling_limit = prm.get_double("Mass scaling limit");
+    max_steps          = prm.get_integer("Maximum number of steps");
+    check_interval     = prm.get_integer("Check interval");
+    energy_tolerance   = prm.get_double("Energy tolerance");
+    overlap_limit      = prm.get_double("Overlap limit");
 
     stop_kinetic_fraction = prm.get_double("Stop below kinetic energy");
     earliest_stop         = prm.get_double("Earliest stop");

@@ -110,6 +110,14 @@ namespace fdem
       return 0.;
     }
 
+    // The nodal stiffnesses [N/m] behind eigenvalue_bound(), added to k (of
+    // the scene's node count): the bound is the largest k_i / m_i. The
+    // selective mass scaling weighs each node by them.
+    virtual void
+    add_stiffness_bound(const NodalState &, std::vector<double> &) const
+    {
+    }
+
     // Appends the named values of this effect's joints (slip, stresses of
     // each joint), a column each of joints.csv (Simulation::joint_values()).
     // Not the 'Probes' points of a scene (their velocities go to

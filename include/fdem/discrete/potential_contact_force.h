@@ -129,6 +129,10 @@ namespace fdem
     eigenvalue_bound(const NodalState &s) const override;
 
     void
+    add_stiffness_bound(const NodalState    &s,
+                        std::vector<double> &k) const override;
+
+    void
     joint_values(
       const NodalState                            &s,
       std::vector<std::pair<std::string, double>> &out) const override;

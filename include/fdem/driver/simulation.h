@@ -96,6 +96,11 @@ namespace fdem
     time_step() const;
     double
     stable_time_step() const;
+    // One line on what 'Time/Mass scaling step' did (the stable step
+    // before and after, the nodes made heavier, the inertia added to each
+    // body); empty when it is off.
+    std::string
+    mass_scaling_summary() const;
 
     // Energy balance: the terms, the kinetic energy (product form at the
     // last step) and the relative error |E(t) - E(0)| / scale, where E is

@@ -40,9 +40,14 @@ namespace fdem
 
   struct TimeParameters
   {
-    double        end_time;
-    double        time_step;
-    double        safety_factor;
+    double end_time;
+    double time_step;
+    double safety_factor;
+    // Selective mass scaling of the run: the stable step to reach [s]
+    // (0: off), and the largest inertia it may add to a body, as a
+    // fraction of the body's mass.
+    double        mass_scaling_step;
+    double        mass_scaling_limit;
     unsigned long max_steps;
     // Blow-up checks of the run loop (see doc/robustness.md).
     unsigned int check_interval;
