@@ -34,8 +34,38 @@ namespace fdem
     }
   } // namespace
 
+  namespace
+  {
+    // The set-up of a scene (the mesh, deal.II's triangulations and
+    // FEValues, the lumped masses) on one thread. With more, deal.II's
+    // set-up gave the same nodes but lumped masses that differ in the last
+    // bit at a few of them (6 of the planar slide's 5,944 nodes, at its
+    // bottom), so that `--threads 2` and `--threads 1` runs parted after
+    // 9,000 steps, though every step is the same for any thread count
+    // (tests/core/threads_determinism sets up on one thread for that
+    // reason). The step, from the stable step estimate on, runs on the
+    // threads asked for.
+    std::unique_ptr<Simulation::Impl>
+    set_up_on_one_thread(const Parameters &parameters)
+    {
+      struct OneThread
+      {
+        const unsigned int threads = dealii::MultithreadInfo::n_threads();
+        OneThread()
+        {
+          dealii::MultithreadInfo::set_thread_limit(1);
+        }
+        ~OneThread()
+        {
+          dealii::MultithreadInfo::set_thread_limit(threads);
+        }
+      } one;
+      return std::make_unique<Simulation::Impl>(parameters);
+    }
+  } // namespace
+
   Simulation::Simulation(const Parameters &parameters)
-      : impl(std::make_unique<Impl>(parameters))
+      : impl(set_up_on_one_thread(parameters))
   {
     impl->owner = this;
   }

@@ -34,14 +34,14 @@ namespace
       const unsigned long                            steps,
       const std::function<void(fdem::NodalState &)> &set_up = {})
   {
-    // The set-up (mesh, FEValues) with one thread: for quadrilaterals its
-    // lumped masses differ in the last digits with the thread count (27 kg
-    // per node as 27.000000000068 with one thread, 27.000000000004 with
-    // two), which is deal.II's and Gmsh's set-up, not the step. The step,
-    // from the stable step estimate on, runs with the given count.
-    dealii::MultithreadInfo::set_thread_limit(1);
-    fdem::Simulation sim(prm);
+    // The whole run with the given count, as `fdem --threads N` runs it.
+    // deal.II's set-up (triangulations, FEValues) gives lumped masses that
+    // differ in the last digits with the thread count (27 kg per node as
+    // 27.000000000068 with one thread, 27.000000000004 with two, for
+    // quadrilaterals); the Simulation therefore sets up on one thread
+    // whatever the limit (simulation.cc), which this checks too.
     dealii::MultithreadInfo::set_thread_limit(threads);
+    fdem::Simulation sim(prm);
     sim.initialize();
     if (set_up)
       set_up(sim.state());
