@@ -75,18 +75,6 @@ namespace fdem
       {"support work", rigid_damping.support_work, EnergyTerm::work});
   }
 
-  double
-  PotentialContactForce::eigenvalue_bound(const NodalState &s) const
-  {
-    std::vector<double> k(s.n_nodes(), 0.);
-    add_stiffness_bound(s, k);
-    double lambda = 0;
-    for (std::size_t i = 0; i < std::min(k.size(), s.n_nodes()); ++i)
-      if (k[i] > 0)
-        lambda = std::max(lambda, k[i] * s.inv_mass[i]);
-    return lambda;
-  }
-
   void
   PotentialContactForce::add_stiffness_bound(const NodalState    &s,
                                              std::vector<double> &k) const

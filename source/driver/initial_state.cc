@@ -154,15 +154,41 @@ namespace fdem
     }
   } // namespace
 
+  std::vector<double>
+  Simulation::Impl::stiffness_bounds() const
+  {
+    std::vector<double> k(s.n_nodes(), 0.);
+    for (const auto *c : integrator.contributors)
+      c->add_stiffness_bound(s, k);
+    return k;
+  }
+
+  // Contacts that form later are not in the power iteration; the
+  // contributors' nodal bounds give the largest k_i / m_i that adds to it
+  // (Weyl).
+  double
+  Simulation::Impl::stable_step(double *power)
+  {
+    double lambda = integrator.max_eigenvalue(s);
+    if (power)
+      *power = lambda;
+    const auto k     = stiffness_bounds();
+    double     bound = 0;
+    for (std::size_t i = 0; i < std::min(k.size(), s.n_nodes()); ++i)
+      if (k[i] > 0)
+        bound = std::max(bound, k[i] * s.inv_mass[i]);
+    lambda += bound;
+    return integrator.critical_time_step(lambda);
+  }
+
   // Stable step from the linearised scene at the reference state, and the
   // step of the run: the user's, refused above the limit, or the safety
   // factor times the limit.
   void
   Simulation::Impl::find_time_step()
   {
-    // Contacts that form later are not in the power iteration; their
-    // contributors give an upper bound that adds to it (Weyl).
-    double lambda = integrator.max_eigenvalue(s);
+    double lambda = 0;
+    dt_stable     = stable_step(&lambda);
     // A power iteration that gives no positive, finite frequency has
     // failed (a sliver element that the finite-difference probe inverts
     // gives NaN forces); the step would be meaningless (it was 5e29 s).
@@ -178,9 +204,6 @@ namespace fdem
                "remesh it";
         throw InputError(msg.str());
       }
-    for (const auto *c : integrator.contributors)
-      lambda += c->eigenvalue_bound(s);
-    dt_stable               = integrator.critical_time_step(lambda);
     scaling.target          = prm.time.mass_scaling_step;
     scaling.physical_stable = dt_stable;
     if (scaling.target > 0 && dt_stable < scaling.target)
@@ -224,14 +247,10 @@ namespace fdem
   void
   Simulation::Impl::scale_masses_to_step(const double target)
   {
-    auto D = integrator.diagonal_stiffness(s, 16);
-    {
-      std::vector<double> k(s.n_nodes(), 0.);
-      for (const auto *c : integrator.contributors)
-        c->add_stiffness_bound(s, k);
-      for (std::size_t i = 0; i < D.size(); ++i)
-        D[i] = 2 * D[i] + k[i];
-    }
+    auto       D = integrator.diagonal_stiffness(s, 16);
+    const auto k = stiffness_bounds();
+    for (std::size_t i = 0; i < D.size(); ++i)
+      D[i] = 2 * D[i] + k[i];
     const auto   physical = s.mass;
     double       nodal    = target;
     double       reached  = dt_stable;
@@ -245,10 +264,7 @@ namespace fdem
               s.mass[i] = std::max(physical[i], 0.25 * D[i] * nodal * nodal);
             s.inv_mass[i] = 1 / s.mass[i];
           }
-        double lambda = integrator.max_eigenvalue(s);
-        for (const auto *c : integrator.contributors)
-          lambda += c->eigenvalue_bound(s);
-        reached = integrator.critical_time_step(lambda);
+        reached = stable_step();
         if (!(reached > 0) || !std::isfinite(reached))
           break;
         nodal *= std::min(2., target / reached);
@@ -390,11 +406,7 @@ namespace fdem
           s.mass[i]     = std::min(0.5 * D[i] * target, 8 * s.mass[i]);
           s.inv_mass[i] = 1 / s.mass[i];
         }
-    double lambda = integrator.max_eigenvalue(s);
-    for (const auto *c : integrator.contributors)
-      lambda += c->eigenvalue_bound(s);
-    const double scaled =
-      prm.time.safety_factor * integrator.critical_time_step(lambda);
+    const double scaled = prm.time.safety_factor * stable_step();
     return std::isfinite(scaled) ? std::max(dt, scaled) : dt;
   }
 

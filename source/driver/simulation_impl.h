@@ -156,6 +156,13 @@ namespace fdem
     build_joints(const std::vector<std::string> &names);
 
     // The initial state (initial_state.cc).
+    // The contributors' nodal stiffness bounds, summed per node.
+    std::vector<double>
+    stiffness_bounds() const;
+    // The stable step with the masses of now: the power iteration's
+    // eigenvalue (also in *power) and the largest bound k_i / m_i.
+    double
+    stable_step(double *power = nullptr);
     void
     find_time_step();
     void

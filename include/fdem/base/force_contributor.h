@@ -99,20 +99,13 @@ namespace fdem
       return 0.;
     }
 
-    // Upper estimate [1/s^2] of the largest eigenvalue of M^-1 K that this
-    // effect can add in configurations not present at state s (contacts
-    // that form later). The stable step adds it to the power iteration's
-    // eigenvalue (Weyl's inequality: the largest eigenvalue of a sum of
-    // symmetric stiffnesses is at most the sum of the largest ones).
-    virtual double
-    eigenvalue_bound(const NodalState &) const
-    {
-      return 0.;
-    }
-
-    // The nodal stiffnesses [N/m] behind eigenvalue_bound(), added to k (of
-    // the scene's node count): the bound is the largest k_i / m_i. The
-    // selective mass scaling weighs each node by them.
+    // Upper estimates [N/m] of the nodal stiffness that this effect can add
+    // in configurations not present at state s (contacts that form later),
+    // added to k (resized to this effect's node count if shorter). The
+    // stable step adds the largest k_i / m_i to the power iteration's
+    // eigenvalue of M^-1 K (Weyl's inequality: the largest eigenvalue of a
+    // sum of symmetric stiffnesses is at most the sum of the largest ones);
+    // the selective mass scaling weighs each node by them.
     virtual void
     add_stiffness_bound(const NodalState &, std::vector<double> &) const
     {

@@ -125,9 +125,6 @@ namespace fdem
     void
     energy(const NodalState &s, std::vector<EnergyTerm> &terms) const override;
 
-    double
-    eigenvalue_bound(const NodalState &s) const override;
-
     void
     add_stiffness_bound(const NodalState    &s,
                         std::vector<double> &k) const override;
