@@ -213,6 +213,13 @@ namespace fdem
       interface_forces<true>(s, grow, 0, active.size());
     else
       {
+        // The buffer, on the first step on threads: a run on one
+        // thread does without it. Slots of broken interfaces hold zeros.
+        if (buffer_x.size() != node_list.size())
+          {
+            buffer_x.assign(node_list.size(), 0.);
+            buffer_y.assign(node_list.size(), 0.);
+          }
         parallel::for_range(active.size(),
                             [&](const std::size_t k0, const std::size_t k1) {
                               interface_forces<false>(s, grow, k0, k1);
@@ -326,12 +333,34 @@ namespace fdem
               }
             // Beyond the strength (Mohr-Coulomb with tension cut-off) at
             // one end at least: the interface starts to soften.
-            newly.push_back(i);
+            Newly &nw = newly.emplace_back();
+            nw.i      = i;
+            if (!have_kin)
+              kinematics(nd, x, y, kin);
+            double sg[2], ta[2];
+            for (unsigned int e = 0; e < 2; ++e)
+              {
+                evaluate(i, kin.o[e], kin.s[e], 0., true, nw.trial[e]);
+                sg[e] = nw.trial[e].sigma;
+                ta[e] = nw.trial[e].tau;
+              }
+            const double w = 0.5 * length[i];
+            for (unsigned int e = 0; e < 2; ++e)
+              put(i,
+                  nd,
+                  e,
+                  w * (sg[e] * kin.nx + ta[e] * kin.tx),
+                  w * (sg[e] * kin.ny + ta[e] * kin.ty));
+            continue;
           }
         if (!have_kin)
           kinematics(nd, x, y, kin);
         double sg[2], ta[2];
-        if (state[i] != intact_state && torn(nd, x, y, kin, length[i]))
+        // (Intact interfaces that are not over their strength are done
+        // above: this one has started to soften, or dt = 0.)
+        Softening *sf =
+          state[i] == damaged_state ? &softening_states[slot[i]] : nullptr;
+        if (sf && torn(nd, x, y, kin, length[i]))
           {
             // A softening interface whose faces have turned far from each
             // other or closed deep into each other: its frame (the mid-line
@@ -342,8 +371,8 @@ namespace fdem
               {
                 if (grow)
                   {
-                    PointState &p = trial[2 * i + e];
-                    p             = previous[2 * i + e];
+                    PointState &p = sf->trial[e];
+                    p             = sf->previous[e];
                     p.sigma = p.tau = 0;
                     p.D             = 1;
                   }
@@ -354,13 +383,9 @@ namespace fdem
           for (unsigned int e = 0; e < 2; ++e)
             {
               PointState  tmp;
-              PointState &p = grow ? trial[2 * i + e] : tmp;
-              evaluate(i,
-                       kin.o[e],
-                       kin.s[e],
-                       state[i] == intact_state ? 0. : damage[2 * i + e],
-                       grow,
-                       p);
+              PointState &p = grow && sf ? sf->trial[e] : tmp;
+              evaluate(
+                i, kin.o[e], kin.s[e], sf ? sf->previous[e].D : 0., grow, p);
               sg[e] = p.sigma;
               ta[e] = p.tau;
             }
@@ -404,47 +429,67 @@ namespace fdem
     if (!have_trial)
       return;
     have_trial = false;
-    for (const unsigned int i : newly_damaged)
+    for (const Newly &nw : newly_damaged)
       {
-        state[i] = damaged_state;
+        const unsigned int i = nw.i;
+        state[i]             = damaged_state;
         damaged_list.push_back(i);
+        if (free_softening.empty())
+          {
+            slot[i] = softening_states.size();
+            softening_states.emplace_back();
+          }
+        else
+          {
+            slot[i] = free_softening.back();
+            free_softening.pop_back();
+            softening_states[slot[i]] = Softening();
+          }
+        Softening &sf = softening_states[slot[i]];
         for (unsigned int e = 0; e < 2; ++e)
-          previous[2 * i + e] = trial[2 * i + e];
+          sf.trial[e] = sf.previous[e] = nw.trial[e];
       }
     bool any_broken = false;
     for (const unsigned int i : damaged_list)
       {
-        const double w = 0.5 * length[i];
+        Softening   &sf = softening_states[slot[i]];
+        const double w  = 0.5 * length[i];
         for (unsigned int e = 0; e < 2; ++e)
           {
-            const PointState &p = trial[2 * i + e];
-            PointState       &q = previous[2 * i + e];
+            const PointState &p = sf.trial[e];
+            PointState       &q = sf.previous[e];
             // Work of the tractions over the step (trapezoidal) minus the
             // change of the secant energy sigma o / 2 + tau s / 2.
-            energy_I[i] += w * 0.5 * (q.sigma * p.o - p.sigma * q.o);
-            energy_II[i] += w * 0.5 * (q.tau * p.s - p.tau * q.s);
-            damage[2 * i + e] = p.D;
-            q                 = p;
+            sf.energy_I += w * 0.5 * (q.sigma * p.o - p.sigma * q.o);
+            sf.energy_II += w * 0.5 * (q.tau * p.s - p.tau * q.s);
+            q = p;
           }
-        if (damage[2 * i] >= 1 && damage[2 * i + 1] >= 1)
+        if (sf.previous[0].D >= 1 && sf.previous[1].D >= 1)
           {
             state[i]        = broken_state;
-            const double E  = energy_I[i] + energy_II[i];
-            const double fI = E > 0 ? energy_I[i] / E : 1.;
-            cracks[i]       = {trial_time,
-                         fI > 0.8 ? Mode::tensile :
-                               fI < 0.2 ? Mode::shear :
-                                          Mode::mixed,
-                               fI,
-                               E,
-                               length[i]};
+            const double E  = sf.energy_I + sf.energy_II;
+            const double fI = E > 0 ? sf.energy_I / E : 1.;
+            cracks.push_back({trial_time,
+                              fI > 0.8 ? Mode::tensile :
+                              fI < 0.2 ? Mode::shear :
+                                         Mode::mixed,
+                              fI,
+                              E,
+                              length[i],
+                              sf.energy_I,
+                              sf.energy_II});
+            free_softening.push_back(slot[i]);
+            slot[i] = cracks.size() - 1;
             broken_energy += E;
             broken_length += length[i];
             broken_list.push_back(i);
             any_broken = true;
             // No force from now on: the gather adds its slots unchecked.
-            std::fill_n(buffer_x.begin() + 4 * i, 4, 0.);
-            std::fill_n(buffer_y.begin() + 4 * i, 4, 0.);
+            if (!buffer_x.empty())
+              {
+                std::fill_n(buffer_x.begin() + 4 * i, 4, 0.);
+                std::fill_n(buffer_y.begin() + 4 * i, 4, 0.);
+              }
           }
       }
     if (any_broken)
@@ -474,12 +519,7 @@ namespace fdem
         for (unsigned int e = 0; e < 2; ++e)
           {
             PointState p;
-            evaluate(i,
-                     k.o[e],
-                     k.s[e],
-                     state[i] == intact_state ? 0. : damage[2 * i + e],
-                     true,
-                     p);
+            evaluate(i, k.o[e], k.s[e], damage_history(i, e), true, p);
             W += 0.5 * length[i] * 0.5 * (p.sigma * p.o + p.tau * p.s);
           }
       }
@@ -506,7 +546,8 @@ namespace fdem
   {
     double E = broken_energy;
     for (const unsigned int i : damaged_list)
-      E += energy_I[i] + energy_II[i];
+      E += softening_states[slot[i]].energy_I +
+           softening_states[slot[i]].energy_II;
     return E;
   }
 
@@ -520,12 +561,7 @@ namespace fdem
     Kinematics k;
     kinematics(&node_list[4 * i], s.x.data(), s.y.data(), k);
     PointState p;
-    evaluate(i,
-             k.o[e],
-             k.s[e],
-             state[i] == intact_state ? 0. : damage[2 * i + e],
-             false,
-             p);
+    evaluate(i, k.o[e], k.s[e], damage_history(i, e), false, p);
     return {p.sigma, p.tau};
   }
 } // namespace fdem

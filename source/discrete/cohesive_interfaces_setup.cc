@@ -220,21 +220,16 @@ namespace fdem
       refuse_fracture_energy(body, worst_required);
 
     const unsigned int n = length.size();
-    cracks.resize(n);
-    damage.resize(2 * n, 0.);
-    trial.resize(2 * n);
-    previous.resize(2 * n);
-    energy_I.resize(n, 0.);
-    energy_II.resize(n, 0.);
+    slot.resize(n, no_slot);
     active = not_broken(state, broken_state);
-    // The scatter through a buffer: slot 4 i + j holds what interface i
-    // adds to its node j; nodes are numbered from first_node.
+    // The scatter through a buffer (made on the first step on threads):
+    // slot 4 i + j holds what interface i adds to its node j; nodes are
+    // numbered from first_node.
     first_node = build_incidence(node_list, incidence);
-    buffer_x.resize(node_list.size());
-    buffer_y.resize(node_list.size());
-    // No allocation in the step loop.
+    buffer_x.clear();
+    buffer_y.clear();
+    // The lists of interface numbers do not grow in the step loop.
     damaged_list.reserve(n);
-    newly_damaged.reserve(n);
     broken_list.reserve(n);
   }
 } // namespace fdem

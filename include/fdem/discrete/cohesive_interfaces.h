@@ -75,11 +75,12 @@ namespace fdem
 
     struct Crack
     {
-      double time;            // of breaking [s]
-      Mode   mode;            // by the mode-I share of the energy
-      double mode_I_fraction; // [-]
-      double energy;          // dissipated by this interface [J/m]
-      double length;          // reference length [m]
+      double time;                // of breaking [s]
+      Mode   mode;                // by the mode-I share of the energy
+      double mode_I_fraction;     // [-]
+      double energy;              // dissipated by this interface [J/m]
+      double length;              // reference length [m]
+      double energy_I, energy_II; // the energy's two parts [J/m]
     };
 
     // Adds every interior edge of a fracturable body with its law (from
@@ -154,7 +155,7 @@ namespace fdem
     const Crack &
     crack(const unsigned int i) const
     {
-      return cracks[i];
+      return cracks[slot[i]];
     }
     // Broken interfaces in the order they broke. A client that has seen
     // the first k of them only needs to look at the rest; each gives two
@@ -201,11 +202,6 @@ namespace fdem
     traction(const NodalState &s, unsigned int i, unsigned int e) const;
 
   private:
-    // The checks of a loaded checkpoint against the scene, and the
-    // buffers that follow from the loaded state.
-    void
-    after_load(const std::string &file);
-
     static constexpr unsigned char intact_state = 0, damaged_state = 1,
                                    broken_state = 2;
 
@@ -233,6 +229,15 @@ namespace fdem
              double       D_hist,
              bool         grow,
              PointState  &p) const;
+
+    // The damage history of end e of an interface that is not broken.
+    double
+    damage_history(const unsigned int i, const unsigned int e) const
+    {
+      return state[i] == damaged_state ?
+               softening_states[slot[i]].previous[e].D :
+               0.;
+    }
 
     // Forces of the active interfaces [k0, k1) into the buffer, or, on one
     // thread (direct), straight onto the nodes: that adds the same terms
@@ -279,24 +284,40 @@ namespace fdem
     // Interfaces that are not broken: the loop of add_forces().
     std::vector<unsigned int> active;
 
-    // Per interface, touched only once it is damaged.
-    std::vector<Location>   locations;
-    std::vector<Crack>      cracks;
-    std::vector<double>     damage;   // 2 per interface: history of D
-    std::vector<PointState> trial;    // 2 per interface: at the last forces
-    std::vector<PointState> previous; // 2 per interface: last committed
-    std::vector<double>     energy_I, energy_II; // per interface [J/m]
+    // Per interface, its place in `softening_states` while it is damaged
+    // and in `cracks` once it is broken (none while intact): most
+    // interfaces of a body are intact or broken, and the 176 bytes of a
+    // softening state (two end points' trial and committed states, the
+    // energies) per interface were a third of a cracked body's memory.
+    static constexpr unsigned int no_slot = static_cast<unsigned int>(-1);
+    std::vector<unsigned int>     slot;
+    std::vector<Location>         locations;
+    struct Softening
+    {
+      PointState trial[2]    = {}; // at the last forces
+      PointState previous[2] = {}; // last committed (its D: the damage history)
+      double     energy_I = 0, energy_II = 0; // dissipated so far [J/m]
+    };
+    std::vector<Softening>    softening_states;
+    std::vector<unsigned int> free_softening; // slots given back on breaking
+    std::vector<Crack>        cracks;         // in the order of breaking
 
     // The scatter through a buffer: what interface i adds to its node j
     // is in slot 4 i + j; the incidence lists the slots of each node.
     unsigned int            first_node = 0;
     parallel::NodeIncidence incidence;
     std::vector<double>     buffer_x, buffer_y;
-    // Interfaces that started to soften, per chunk of the active list.
-    std::vector<std::vector<unsigned int>> newly_damaged_per_chunk;
+    // Interfaces that started to soften, with their trial states (they
+    // have no softening slot yet), per chunk of the active list.
+    struct Newly
+    {
+      unsigned int i;
+      PointState   trial[2];
+    };
+    std::vector<std::vector<Newly>> newly_damaged_per_chunk;
 
     std::vector<unsigned int> damaged_list;          // damaged, not broken
-    std::vector<unsigned int> newly_damaged;         // by the last add_forces
+    std::vector<Newly>        newly_damaged;         // by the last add_forces
     std::vector<unsigned int> broken_list;           // in order of breaking
     bool                      have_trial    = false; // add_forces with dt > 0
     double                    trial_time    = 0;
