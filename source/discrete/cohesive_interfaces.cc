@@ -205,8 +205,11 @@ namespace fdem
       (active.size() + parallel::chunk_size - 1) / parallel::chunk_size;
     if (newly_damaged_per_chunk.size() < n_chunks)
       newly_damaged_per_chunk.resize(n_chunks);
-    for (auto &list : newly_damaged_per_chunk)
-      list.clear();
+    // (Only a step with dt > 0 finds new softening, the one end_step
+    // commits.)
+    if (grow)
+      for (auto &list : newly_damaged_per_chunk)
+        list.clear();
     // Interface forces into the buffer (threads never write to one node),
     // then a gather per node in the order of the interfaces.
     if (parallel::n_threads() == 1)
@@ -228,12 +231,6 @@ namespace fdem
                             [&](const std::size_t i0, const std::size_t i1) {
                               gather_forces(s, i0, i1);
                             });
-      }
-    if (grow)
-      {
-        newly_damaged.clear();
-        for (const auto &list : newly_damaged_per_chunk)
-          newly_damaged.insert(newly_damaged.end(), list.begin(), list.end());
       }
   }
 
@@ -429,25 +426,33 @@ namespace fdem
     if (!have_trial)
       return;
     have_trial = false;
-    for (const Newly &nw : newly_damaged)
+    for (auto &list : newly_damaged_per_chunk)
       {
-        const unsigned int i = nw.i;
-        state[i]             = damaged_state;
-        damaged_list.push_back(i);
-        if (free_softening.empty())
+        for (const Newly &nw : list)
           {
-            slot[i] = softening_states.size();
-            softening_states.emplace_back();
+            const unsigned int i = nw.i;
+            state[i]             = damaged_state;
+            damaged_list.push_back(i);
+            if (free_softening.empty())
+              {
+                slot[i] = softening_states.size();
+                softening_states.emplace_back();
+              }
+            else
+              {
+                slot[i] = free_softening.back();
+                free_softening.pop_back();
+                softening_states[slot[i]] = Softening();
+              }
+            Softening &sf = softening_states[slot[i]];
+            for (unsigned int e = 0; e < 2; ++e)
+              sf.trial[e] = sf.previous[e] = nw.trial[e];
           }
+        // (A list far larger than the step needs gives its memory back.)
+        if (list.capacity() > 64 && list.capacity() > 4 * list.size())
+          std::vector<Newly>().swap(list);
         else
-          {
-            slot[i] = free_softening.back();
-            free_softening.pop_back();
-            softening_states[slot[i]] = Softening();
-          }
-        Softening &sf = softening_states[slot[i]];
-        for (unsigned int e = 0; e < 2; ++e)
-          sf.trial[e] = sf.previous[e] = nw.trial[e];
+          list.clear();
       }
     bool any_broken = false;
     for (const unsigned int i : damaged_list)

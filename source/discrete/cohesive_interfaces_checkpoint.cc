@@ -105,13 +105,14 @@ namespace fdem
           throw InputError(g.file() + ": the broken list of the checkpoint "
                                       "does not match its states");
         slot[i]     = cracks.size();
-        Crack &c    = cracks.emplace_back(per_interface[i]);
+        Crack &c    = cracks.push_back(per_interface[i]);
         c.energy_I  = energy_I[i];
         c.energy_II = energy_II[i];
       }
     // What the next add_forces rebuilds: no trial state, the broken
     // interfaces' force slots zero (the buffer is made again).
-    newly_damaged.clear();
+    for (auto &list : newly_damaged_per_chunk)
+      list.clear();
     have_trial = false;
     buffer_x.clear();
     buffer_y.clear();

@@ -170,6 +170,8 @@ namespace fdem
   {
     build_bodies();
     build_contributors();
+    // The mesh as read (a vector per cell) is for the set-up only.
+    mesh = SceneMesh();
     build_probes();
     outputs = std::make_unique<RunOutputs>(*this);
   }

@@ -58,7 +58,7 @@ namespace fdem
   struct Simulation::Impl
   {
     Parameters                         prm;
-    SceneMesh                          mesh;
+    SceneMesh                          mesh; // as read; freed after set-up
     std::vector<std::unique_ptr<Body>> bodies;
     NodalState                         s;
     ContinuumForces                    continuum;

@@ -2,6 +2,7 @@
 #define fdem_discrete_cohesive_interfaces_h
 
 #include <fdem/base/force_contributor.h>
+#include <fdem/base/paged_vector.h>
 #include <fdem/base/parallel.h>
 
 #include <string>
@@ -298,17 +299,18 @@ namespace fdem
       PointState previous[2] = {}; // last committed (its D: the damage history)
       double     energy_I = 0, energy_II = 0; // dissipated so far [J/m]
     };
-    std::vector<Softening>    softening_states;
+    PagedVector<Softening>    softening_states;
     std::vector<unsigned int> free_softening; // slots given back on breaking
-    std::vector<Crack>        cracks;         // in the order of breaking
+    PagedVector<Crack>        cracks;         // in the order of breaking
 
     // The scatter through a buffer: what interface i adds to its node j
     // is in slot 4 i + j; the incidence lists the slots of each node.
     unsigned int            first_node = 0;
     parallel::NodeIncidence incidence;
     std::vector<double>     buffer_x, buffer_y;
-    // Interfaces that started to soften, with their trial states (they
-    // have no softening slot yet), per chunk of the active list.
+    // Interfaces that started to soften in the last add_forces with
+    // dt > 0, with their trial states (they have no softening slot yet),
+    // per chunk of the active list; end_step takes them in chunk order.
     struct Newly
     {
       unsigned int i;
@@ -317,7 +319,6 @@ namespace fdem
     std::vector<std::vector<Newly>> newly_damaged_per_chunk;
 
     std::vector<unsigned int> damaged_list;          // damaged, not broken
-    std::vector<Newly>        newly_damaged;         // by the last add_forces
     std::vector<unsigned int> broken_list;           // in order of breaking
     bool                      have_trial    = false; // add_forces with dt > 0
     double                    trial_time    = 0;
