@@ -460,17 +460,20 @@ namespace fdem
     for (const unsigned int c : C)
       mark[c] = 1;
     // Listed pairs of a changed triangle, turned by the new groups; the
-    // others keep their place.
-    auto &kept = kept_;
-    kept.clear();
+    // others keep their place (moved forward in the list itself: a copy of
+    // the list was its largest array at the moment of the change).
     std::vector<std::pair<unsigned int, unsigned int>> extra;
-    for (const auto &[a, b] : candidates_)
-      if (!(mark[a] | mark[b]))
-        kept.emplace_back(a, b);
-      else if (triangles_[a].group < triangles_[b].group)
-        extra.emplace_back(a, b);
-      else if (triangles_[b].group < triangles_[a].group)
-        extra.emplace_back(b, a);
+    std::size_t                                        n_kept = 0;
+    for (std::size_t q = 0; q < candidates_.size(); ++q)
+      {
+        const auto [a, b] = candidates_[q];
+        if (!(mark[a] | mark[b]))
+          candidates_[n_kept++] = {a, b};
+        else if (triangles_[a].group < triangles_[b].group)
+          extra.emplace_back(a, b);
+        else if (triangles_[b].group < triangles_[a].group)
+          extra.emplace_back(b, a);
+      }
     new_pairs(C, mark, n_old, extra);
     for (const unsigned int c : C)
       listed_group[c] = triangles_[c].group;
@@ -485,13 +488,16 @@ namespace fdem
       return ga < gb || (ga == gb && a.second < b.second);
     };
     std::sort(extra.begin(), extra.end(), before);
-    candidates_.resize(kept.size() + extra.size());
-    std::merge(kept.begin(),
-               kept.end(),
-               extra.begin(),
-               extra.end(),
-               candidates_.begin(),
-               before);
+    // The merge of the kept pairs (the front of the list) and the new ones,
+    // from the back, where nothing unread is overwritten; of equal pairs
+    // the kept one comes first, as in std::merge.
+    candidates_.resize(n_kept + extra.size());
+    std::size_t i = n_kept, j = extra.size(), w = candidates_.size();
+    while (j > 0)
+      if (i > 0 && before(extra[j - 1], candidates_[i - 1]))
+        candidates_[--w] = candidates_[--i];
+      else
+        candidates_[--w] = extra[--j];
     changed = true;
     return true;
   }

@@ -111,6 +111,13 @@ namespace fdem
     keys_per_chunk           = one_chunk ? std::max<std::size_t>(n_keys, 1) :
                                            parallel::contact_chunk_size;
     contact_chunks.resize((n_keys + keys_per_chunk - 1) / keys_per_chunk);
+    if (contact_chunks.size() == 1)
+      {
+        contact_chunks[0].levers  = std::move(levers);
+        contact_chunks[0].removed = std::move(removed);
+        levers.clear();
+        removed.clear();
+      }
     for (auto &c : contact_chunks)
       {
         c.adds.clear();
@@ -152,7 +159,6 @@ namespace fdem
       thread_local std::vector<PairForce> pf;
       for (std::size_t k = k0; k < k1; ++k)
         {
-          key_slot[k]           = -1;
           const unsigned int ci = key_tri[k];
           const double      *cb = &box[4 * ci];
           // Most contacts have no candidate whose box overlaps the
@@ -169,9 +175,9 @@ namespace fdem
             }
           if (q0 == key_begin[k + 1])
             continue;
-          const History &old = history[k];
-          const auto    &tc  = tris[ci];
-          double         X[6][2];
+          const History old = history_of(k);
+          const auto   &tc  = tris[ci];
+          double        X[6][2];
           for (unsigned int i = 0; i < 3; ++i)
             {
               X[i][0] = search_.px(s, tc.point[i]);
@@ -245,6 +251,7 @@ namespace fdem
           Pending pd;
           pd.joint_point = jp;
           pd.tri         = ci;
+          pd.key         = k;
           const Law &law = laws[tc.owner * n_owners + other];
           out.active_pairs += pf.size();
           const double Nn = std::sqrt(N[0] * N[0] + N[1] * N[1]);
@@ -364,8 +371,7 @@ namespace fdem
                     }
                 }
             }
-          pd.end      = out.levers.size();
-          key_slot[k] = out.pend.size();
+          pd.end = out.levers.size();
           out.pend.push_back(pd);
         }
       // A list far larger than it now needs (its contacts have come
@@ -395,8 +401,18 @@ namespace fdem
             fy[a.node] += a.gy;
           }
         const unsigned int offset = levers.size();
-        levers.insert(levers.end(), c.levers.begin(), c.levers.end());
-        removed.insert(removed.end(), c.removed.begin(), c.removed.end());
+        if (contact_chunks.size() == 1)
+          {
+            // One chunk: its lists become the step's, and take the step's
+            // storage back at the next step (a copy held them twice).
+            levers  = std::move(c.levers);
+            removed = std::move(c.removed);
+          }
+        else
+          {
+            levers.insert(levers.end(), c.levers.begin(), c.levers.end());
+            removed.insert(removed.end(), c.removed.begin(), c.removed.end());
+          }
         active_pairs += c.active_pairs;
         for (auto &pd : c.pend)
           {
@@ -462,43 +478,55 @@ namespace fdem
       jp.in_contact = false;
     // The work of the tangential forces over the step, with the
     // new half-step velocities, less the change of the springs' energy, is
-    // what friction (or the joint) dissipated.
-    for (unsigned int k = 0; k < key_group.size(); ++k)
-      {
-        History       &h  = history[k];
-        const double   E0 = h.k > 0 ? 0.5 * h.T * h.T / h.k : 0.;
-        const Pending *pd = pending_of(k);
-        if (!pd)
-          {
-            // Not in contact: the spring's energy is released, the
-            // history starts again.
-            (tri_joint_point[key_tri[k]] >= 0 ? dissipated_joint :
-                                                dissipated_friction) += E0;
-            if (h.k != 0 || h.T != 0 || h.a_max != 0)
-              h = History();
-            continue;
-          }
-        const double E1 = 0.5 * pd->h.T * pd->h.T / pd->h.k;
-        double       vt = 0;
-        for (unsigned int q = pd->begin; q < pd->end; ++q)
-          {
-            const auto &[p, c] = levers[q];
-            vt += c * (pd->t[0] * s.vx[p] + pd->t[1] * s.vy[p]);
-          }
-        const double work_t = pd->h.T * 0.5 * (vt + pd->vt_old) * last_dt;
-        const double d      = -work_t - (E1 - E0);
-        (pd->joint_point >= 0 ? dissipated_joint : dissipated_friction) += d;
-        h = pd->h;
-        if (pd->joint_point >= 0)
-          {
-            auto &jp = joint_points_[pd->joint_point];
-            jp.slip += pd->slip;
-            jp.shear      = pd->h.T;
-            jp.normal     = pd->normal;
-            jp.in_contact = true;
-            jp.touched    = true;
-          }
-      }
+    // what friction (or the joint) dissipated. The contacts of the last
+    // step and those of this one, both in key order, merged: in the order
+    // of the keys, as a loop over all keys would add them.
+    const auto E_of = [](const History &h) {
+      return h.k > 0 ? 0.5 * h.T * h.T / h.k : 0.;
+    };
+    // Not in contact any more: the spring's energy is released, the
+    // history starts again.
+    const auto release = [&](const Committed &c) {
+      (tri_joint_point[key_tri[c.key]] >= 0 ? dissipated_joint :
+                                              dissipated_friction) += E_of(c.h);
+      key_slot[c.key] = -1;
+    };
+    next_committed.clear();
+    std::size_t o = 0;
+    for (const auto &chunk : contact_chunks)
+      for (const Pending &pd : chunk.pend)
+        {
+          const unsigned int k = pd.key;
+          for (; o < committed.size() && committed[o].key < k; ++o)
+            release(committed[o]);
+          double E0 = 0;
+          if (o < committed.size() && committed[o].key == k)
+            E0 = E_of(committed[o++].h);
+          const double E1 = 0.5 * pd.h.T * pd.h.T / pd.h.k;
+          double       vt = 0;
+          for (unsigned int q = pd.begin; q < pd.end; ++q)
+            {
+              const auto &[p, c] = levers[q];
+              vt += c * (pd.t[0] * s.vx[p] + pd.t[1] * s.vy[p]);
+            }
+          const double work_t = pd.h.T * 0.5 * (vt + pd.vt_old) * last_dt;
+          const double d      = -work_t - (E1 - E0);
+          (pd.joint_point >= 0 ? dissipated_joint : dissipated_friction) += d;
+          key_slot[k] = next_committed.size();
+          next_committed.push_back({k, pd.h});
+          if (pd.joint_point >= 0)
+            {
+              auto &jp = joint_points_[pd.joint_point];
+              jp.slip += pd.slip;
+              jp.shear      = pd.h.T;
+              jp.normal     = pd.normal;
+              jp.in_contact = true;
+              jp.touched    = true;
+            }
+        }
+    for (; o < committed.size(); ++o)
+      release(committed[o]);
+    committed.swap(next_committed);
     for (const auto &r : removed)
       dissipated_impact +=
         0.5 * (r.gx * s.vx[r.node] + r.gy * s.vy[r.node] + r.power_old) *

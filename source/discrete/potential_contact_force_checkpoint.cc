@@ -2,6 +2,8 @@
 #include <fdem/base/errors.h>
 #include <fdem/discrete/potential_contact_force.h>
 
+#include <cstring>
+
 // The contact's part of a checkpoint: the search (triangles, candidates),
 // the contact keys and histories, the joint points and bonds, the
 // dissipated energies, the rigid-body damping and the walls' loads.
@@ -26,9 +28,34 @@ namespace fdem
       fdem::transfer(g, loading, "key_group", key_group);
     }
     fdem::transfer(g, loading, "key_begin", key_begin);
+    // One history per key in the file (the initial one for the keys that
+    // were not in contact); in memory only those of the contacts.
+    std::vector<History> history;
+    if (!loading)
+      {
+        history.assign(key_group.size(), History());
+        for (const Committed &c : committed)
+          history[c.key] = c.h;
+      }
     transfer_member(g, loading, "history_T", history, &History::T);
     transfer_member(g, loading, "history_a_max", history, &History::a_max);
     transfer_member(g, loading, "history_k", history, &History::k);
+    if (loading && history.size() != key_group.size())
+      throw InputError(g.file() + ": bad contact state in the checkpoint");
+    if (loading)
+      {
+        // The contacts of the saved step: the keys whose history is not
+        // the initial one.
+        committed.clear();
+        key_slot.assign(key_group.size(), -1);
+        const History fresh;
+        for (std::size_t k = 0; k < history.size(); ++k)
+          if (std::memcmp(&history[k], &fresh, sizeof(History)) != 0)
+            {
+              key_slot[k] = committed.size();
+              committed.push_back({unsigned(k), history[k]});
+            }
+      }
     using P  = JointPoint;
     auto &jp = joint_points_;
     transfer_member(g, loading, "joint_point_joint", jp, &P::joint);
@@ -71,8 +98,7 @@ namespace fdem
   PotentialContactForce::after_load(const std::string &file)
   {
     const std::size_t n_keys = key_group.size();
-    if (history.size() != n_keys ||
-        key_begin.size() != (n_keys == 0 ? key_begin.size() : n_keys + 1))
+    if (key_begin.size() != (n_keys == 0 ? key_begin.size() : n_keys + 1))
       throw InputError(file + ": bad contact state in the checkpoint");
     for (const auto &p : joint_points_)
       if (p.joint >= joints.size())
@@ -92,6 +118,5 @@ namespace fdem
           throw InputError(file + ": bad contact keys in the checkpoint");
         key_tri[k] = cands[key_begin[k]].first;
       }
-    key_slot.assign(n_keys, -1);
   }
 } // namespace fdem

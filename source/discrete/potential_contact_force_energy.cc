@@ -56,9 +56,9 @@ namespace fdem
           En += p * overlap_potential(T, C);
       }
     double Et = 0;
-    for (const auto &h : history)
-      if (h.k > 0)
-        Et += 0.5 * h.T * h.T / h.k;
+    for (const auto &c : committed)
+      if (c.h.k > 0)
+        Et += 0.5 * c.h.T * c.h.T / c.h.k;
     bonds_.add_energy(s, joints, En);
     terms.push_back({"contact normal", En, EnergyTerm::stored});
     terms.push_back({"contact tangential", Et, EnergyTerm::stored});

@@ -169,20 +169,19 @@ namespace fdem
       History       h;
     };
     std::vector<Carried> carried;
-    const History        fresh;
-    for (std::size_t k = 0; k < history.size(); ++k)
-      if (std::memcmp(&history[k], &fresh, sizeof(History)) != 0)
-        carried.push_back({key_tri[k], key_group[k], history[k]});
+    carried.reserve(committed.size());
+    for (const Committed &c : committed)
+      carried.push_back({key_tri[c.key], key_group[c.key], c.h});
+    committed.clear();
     std::vector<std::uint64_t>().swap(key_group);
     std::vector<unsigned int>().swap(key_tri);
     std::vector<unsigned int>().swap(key_begin);
-    std::vector<History>().swap(history);
     std::vector<int>().swap(key_slot);
     // As many keys as candidates at most.
     key_group.reserve(cands.size());
     key_tri.reserve(cands.size());
     key_begin.reserve(cands.size() + 1);
-    history.reserve(cands.size());
+    key_slot.reserve(cands.size());
     std::size_t   o      = 0; // merge position in the carried histories
     unsigned int  last_i = std::numeric_limits<unsigned int>::max();
     std::uint64_t last_g = 0;
@@ -201,13 +200,15 @@ namespace fdem
           o < carried.size() &&
           (carried[o].tri < i || (carried[o].tri == i && carried[o].group < g)))
           ++o;
-        history.push_back(o < carried.size() && carried[o].tri == i &&
-                              carried[o].group == g ?
-                            carried[o].h :
-                            History());
+        if (o < carried.size() && carried[o].tri == i && carried[o].group == g)
+          {
+            key_slot.push_back(committed.size());
+            committed.push_back({unsigned(key_group.size() - 1), carried[o].h});
+          }
+        else
+          key_slot.push_back(-1);
       }
     key_begin.push_back(cands.size());
-    key_slot.assign(key_group.size(), -1);
   }
 
 } // namespace fdem

@@ -280,11 +280,9 @@ namespace fdem
     std::vector<unsigned int> watch_slot;
     // The version of the triangles that the list holds (insert_changes()
     // looks again only after open_faces() changed them), and its scratch
-    // kept from one call to the next: the listed pairs that stay, and the
-    // changed triangles' marks.
-    unsigned long                                      listed_version = -1;
-    std::vector<std::pair<unsigned int, unsigned int>> kept_;
-    std::vector<char>                                  mark_;
+    // kept from one call to the next: the changed triangles' marks.
+    unsigned long     listed_version = -1;
+    std::vector<char> mark_;
   };
 } // namespace fdem
 

@@ -264,6 +264,7 @@ namespace fdem
       double       normal      = 0;
       int          joint_point = -1;
       unsigned int tri         = 0; // the contactor triangle
+      unsigned int key         = 0;
     };
 
     void
@@ -302,22 +303,28 @@ namespace fdem
     // The contactor triangle of each key (keys come sorted by triangle,
     // then group).
     std::vector<unsigned int> key_tri;
-    std::vector<History>      history;
-    // Per contact, its place in its chunk's list of active contacts this
-    // step (ContactChunk::pend), or -1: most candidate contacts of a scene
-    // are not touching in a given step, and a flat array of full records
-    // (about 160 bytes per contact, written and read every step) cost
-    // more than the contact forces in a cracking body (doc/performance.md).
-    std::vector<int> key_slot;
+    // The histories of the contacts that were active in the last step, in
+    // key order, and per key its place among them (or -1). A contact not
+    // in touch in a step releases its spring and starts again from the
+    // initial history (end_step), so these are all the histories that are
+    // not the initial one: most candidate contacts of a cracking body touch
+    // nothing, and a history per key (24 bytes, read and reset every step)
+    // was a tenth of its memory.
+    struct Committed
+    {
+      unsigned int key;
+      History      h;
+    };
+    std::vector<Committed> committed, next_committed;
+    std::vector<int>       key_slot;
     // The keys per chunk of this step's loop (all of them on one thread).
     std::size_t keys_per_chunk = 1;
-    // The active contact of key k this step (nullptr: not in contact).
-    const Pending *
-    pending_of(const std::size_t k) const
+    // The history key k starts the step from.
+    History
+    history_of(const std::size_t k) const
     {
       const int slot = key_slot[k];
-      return slot < 0 ? nullptr :
-                        &contact_chunks[k / keys_per_chunk].pend[slot];
+      return slot < 0 ? History() : committed[slot].h;
     }
 
     // A nodal force and its power with the old half-step velocities.
