@@ -108,8 +108,13 @@ namespace fdem
     // (One chunk on one thread. Chunks beyond those of this step are let
     // go: a chunk's lists keep what they held at their largest.)
     const std::size_t n_keys = key_group.size();
-    keys_per_chunk           = one_chunk ? std::max<std::size_t>(n_keys, 1) :
-                                           parallel::contact_chunk_size;
+    // On threads at most about a thousand chunks: a cracking body has
+    // hundreds of thousands of keys, nine in ten touching nothing, and the
+    // lists of 21,000 chunks of 32 held 45 MB at 80,000 triangles (any
+    // chunking adds the same terms in the same order).
+    keys_per_chunk = one_chunk ? std::max<std::size_t>(n_keys, 1) :
+                                 std::max(parallel::contact_chunk_size,
+                                          (n_keys + 1023) / 1024);
     contact_chunks.resize((n_keys + keys_per_chunk - 1) / keys_per_chunk);
     if (contact_chunks.size() == 1)
       {
