@@ -218,11 +218,8 @@ namespace fdem
       {
         // The buffer, on the first step on threads: a run on one
         // thread does without it. Slots of broken interfaces hold zeros.
-        if (buffer_x.size() != node_list.size())
-          {
-            buffer_x.assign(node_list.size(), 0.);
-            buffer_y.assign(node_list.size(), 0.);
-          }
+        if (buffer.size() != node_list.size())
+          buffer.assign(node_list.size(), 0.);
         parallel::for_range(active.size(),
                             [&](const std::size_t k0, const std::size_t k1) {
                               interface_forces<false>(s, grow, k0, k1);
@@ -244,8 +241,7 @@ namespace fdem
   {
     const double *x  = s.x.data();
     const double *y  = s.y.data();
-    double       *bx = buffer_x.data();
-    double       *by = buffer_y.data();
+    double       *bf = buffer.data();
     double       *fx = s.fx.data();
     double       *fy = s.fy.data();
     // Slot 4 i + j of interface i acts on node nd[j] (j = 0, 1: cell a;
@@ -264,10 +260,9 @@ namespace fdem
         }
       else
         {
-          bx[4 * i + e]     = gx;
-          by[4 * i + e]     = gy;
-          bx[4 * i + 2 + e] = -gx;
-          by[4 * i + 2 + e] = -gy;
+          // The force on b_e is the opposite: the gather negates it.
+          bf[4 * i + 2 * e]     = gx;
+          bf[4 * i + 2 * e + 1] = gy;
         }
     };
     auto &newly = newly_damaged_per_chunk[k0 / parallel::chunk_size];
@@ -401,8 +396,7 @@ namespace fdem
                                     const std::size_t i0,
                                     const std::size_t i1) const
   {
-    const double *bx = buffer_x.data();
-    const double *by = buffer_y.data();
+    const double *bf = buffer.data();
     for (std::size_t i = i0; i < i1; ++i)
       {
         const std::size_t node = first_node + i;
@@ -412,8 +406,19 @@ namespace fdem
           {
             // A broken interface's slots hold zeros (end_step(), after_load()).
             const unsigned int slot = incidence.slots[j];
-            fx += bx[slot];
-            fy += by[slot];
+            // Slot 4 i + j: end e = j % 2 of interface i, on cell b's node
+            // (the opposite force) for j >= 2.
+            const double *g = &bf[4 * (slot >> 2) + 2 * (slot & 1)];
+            if (slot & 2)
+              {
+                fx += -g[0];
+                fy += -g[1];
+              }
+            else
+              {
+                fx += g[0];
+                fy += g[1];
+              }
           }
         s.fx[node] = fx;
         s.fy[node] = fy;
@@ -490,11 +495,8 @@ namespace fdem
             broken_list.push_back(i);
             any_broken = true;
             // No force from now on: the gather adds its slots unchecked.
-            if (!buffer_x.empty())
-              {
-                std::fill_n(buffer_x.begin() + 4 * i, 4, 0.);
-                std::fill_n(buffer_y.begin() + 4 * i, 4, 0.);
-              }
+            if (!buffer.empty())
+              std::fill_n(buffer.begin() + 4 * i, 4, 0.);
           }
       }
     if (any_broken)

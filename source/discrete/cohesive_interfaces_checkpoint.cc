@@ -114,7 +114,6 @@ namespace fdem
     for (auto &list : newly_damaged_per_chunk)
       list.clear();
     have_trial = false;
-    buffer_x.clear();
-    buffer_y.clear();
+    buffer.clear();
   }
 } // namespace fdem

@@ -226,8 +226,7 @@ namespace fdem
     // slot 4 i + j holds what interface i adds to its node j; nodes are
     // numbered from first_node.
     first_node = build_incidence(node_list, incidence);
-    buffer_x.clear();
-    buffer_y.clear();
+    buffer.clear();
     // The lists of interface numbers do not grow in the step loop.
     damaged_list.reserve(n);
     broken_list.reserve(n);

@@ -304,10 +304,13 @@ namespace fdem
     PagedVector<Crack>        cracks;         // in the order of breaking
 
     // The scatter through a buffer: what interface i adds to its node j
-    // is in slot 4 i + j; the incidence lists the slots of each node.
+    // is slot 4 i + j of the incidence, which lists the slots of each
+    // node; the buffer holds the force of each end e on cell a's node,
+    // (x, y) at 4 i + 2 e, and the gather negates it for cell b's node
+    // (exactly what was added before, in half the memory).
     unsigned int            first_node = 0;
     parallel::NodeIncidence incidence;
-    std::vector<double>     buffer_x, buffer_y;
+    std::vector<double>     buffer;
     // Interfaces that started to soften in the last add_forces with
     // dt > 0, with their trial states (they have no softening slot yet),
     // per chunk of the active list; end_step takes them in chunk order.
