@@ -276,7 +276,7 @@ namespace fdem
             }
           const double scale  = law.normal_factor(a, old.a_max);
           const double normal = scale * Nn;
-          pd.normal           = normal;
+          pd.dc.N             = normal;
 
           // Tangential stick spring, capped by Coulomb or by the joint law.
           double kt, Tmax;
@@ -301,21 +301,28 @@ namespace fdem
           pd.slip        = sp.slip;
           pd.h.T         = T;
           pd.h.k         = kt;
-          pd.Tmax        = sp.Tmax;
-          pd.node_t      = tris[pf.front().target].point[0];
-          pd.other       = other;
+          pd.dc.T        = T;
+          pd.dc.kt       = kt;
+          pd.dc.Tmax     = sp.Tmax;
+          pd.dc.node_c   = tc.point[0];
+          pd.dc.node_t   = tris[pf.front().target].point[0];
+          pd.dc.owner_c  = tc.owner;
+          pd.dc.owner_t  = other;
+          // (No brake while the initial state settles: settling().)
+          pd.dc.restitution      = settling_ ? 1. : law.restitution;
+          pd.dc.tangential_ratio = law.tangential_damping;
           for (unsigned int d = 0; d < 2; ++d)
             {
-              pd.P[d]  = Pw[d] / wsum;
-              pd.vc[d] = vcw[d] / wsum;
-              pd.vt[d] = vtw[d] / wsum;
+              pd.dc.P[d]  = Pw[d] / wsum;
+              pd.dc.vc[d] = vcw[d] / wsum;
+              pd.dc.vt[d] = vtw[d] / wsum;
             }
-          pd.vt_old = (vr[0] * tx + vr[1] * ty) / wsum;
-          pd.t[0]   = tx;
-          pd.t[1]   = ty;
-          pd.n[0]   = nx;
-          pd.n[1]   = ny;
-          pd.begin  = out.levers.size();
+          pd.vt_old         = (vr[0] * tx + vr[1] * ty) / wsum;
+          pd.dc.t[0]        = tx;
+          pd.dc.t[1]        = ty;
+          pd.dc.n[0]        = nx;
+          pd.dc.n[1]        = ny;
+          pd.dc.lever_begin = out.levers.size();
 
           for (const auto &r : pf)
             {
@@ -376,7 +383,7 @@ namespace fdem
                     }
                 }
             }
-          pd.end = out.levers.size();
+          pd.dc.lever_end = out.levers.size();
           out.pend.push_back(pd);
         }
       // A list far larger than it now needs (its contacts have come
@@ -421,13 +428,13 @@ namespace fdem
         active_pairs += c.active_pairs;
         for (auto &pd : c.pend)
           {
-            pd.begin += offset;
-            pd.end += offset;
+            pd.dc.lever_begin += offset;
+            pd.dc.lever_end += offset;
           }
       }
     for (const auto &c : contact_chunks)
       for (const auto &pd : c.pend)
-        sum_normal += pd.normal;
+        sum_normal += pd.dc.N;
 
     // Restitution and tangential damping in the fragments' rigid motion,
     // on the active contacts in key order (serial: the same for any thread
@@ -436,37 +443,10 @@ namespace fdem
       {
         damped_contacts.clear();
         // The chunks' active contacts in key order.
-        for (const auto &chunk : contact_chunks)
-          for (const Pending &pd : chunk.pend)
-            {
-              if (!(pd.normal > 0))
-                continue;
-              const auto &tc  = tris[pd.tri];
-              const Law  &law = laws[tc.owner * n_owners + pd.other];
-              RigidBodyContactDamping::Contact c;
-              c.node_c  = tc.point[0];
-              c.node_t  = pd.node_t;
-              c.owner_c = tc.owner;
-              c.owner_t = pd.other;
-              for (unsigned int d = 0; d < 2; ++d)
-                {
-                  c.P[d]  = pd.P[d];
-                  c.n[d]  = pd.n[d];
-                  c.t[d]  = pd.t[d];
-                  c.vc[d] = pd.vc[d];
-                  c.vt[d] = pd.vt[d];
-                }
-              c.N    = pd.normal;
-              c.T    = pd.h.T;
-              c.Tmax = pd.Tmax;
-              c.kt   = pd.h.k;
-              // (No brake while the initial state settles: settling().)
-              c.restitution      = settling_ ? 1. : law.restitution;
-              c.tangential_ratio = law.tangential_damping;
-              c.lever_begin      = pd.begin;
-              c.lever_end        = pd.end;
-              damped_contacts.push_back(c);
-            }
+        for (auto &chunk : contact_chunks)
+          for (Pending &pd : chunk.pend)
+            if (pd.dc.N > 0)
+              damped_contacts.push_back(&pd.dc);
         rigid_damping.add_forces(s, dt, damped_contacts, levers);
       }
     seconds_total +=
@@ -509,10 +489,10 @@ namespace fdem
             E0 = E_of(committed[o++].h);
           const double E1 = 0.5 * pd.h.T * pd.h.T / pd.h.k;
           double       vt = 0;
-          for (unsigned int q = pd.begin; q < pd.end; ++q)
+          for (unsigned int q = pd.dc.lever_begin; q < pd.dc.lever_end; ++q)
             {
               const auto &[p, c] = levers[q];
-              vt += c * (pd.t[0] * s.vx[p] + pd.t[1] * s.vy[p]);
+              vt += c * (pd.dc.t[0] * s.vx[p] + pd.dc.t[1] * s.vy[p]);
             }
           const double work_t = pd.h.T * 0.5 * (vt + pd.vt_old) * last_dt;
           const double d      = -work_t - (E1 - E0);
@@ -524,7 +504,7 @@ namespace fdem
               auto &jp = joint_points_[pd.joint_point];
               jp.slip += pd.slip;
               jp.shear      = pd.h.T;
-              jp.normal     = pd.normal;
+              jp.normal     = pd.dc.N;
               jp.in_contact = true;
               jp.touched    = true;
             }

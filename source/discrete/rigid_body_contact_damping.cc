@@ -65,10 +65,10 @@ namespace fdem
 
   // Long on purpose: the hot loop kept in one piece for the compiler.
   void
-  RigidBodyContactDamping::add_forces(NodalState           &s,
-                                      const double          dt,
-                                      std::vector<Contact> &contacts,
-                                      const Levers         &levers)
+  RigidBodyContactDamping::add_forces(NodalState                   &s,
+                                      const double                  dt,
+                                      const std::vector<Contact *> &contacts,
+                                      const Levers                 &levers)
   {
     last_dt = dt;
     for (const auto &sn : support)
@@ -90,9 +90,10 @@ namespace fdem
     // Only contacts with a free fragment on one side and another fragment
     // (or a wall) on the other take part.
     bool any = false;
-    for (const auto &c : contacts)
+    for (const Contact *cp : contacts)
       {
-        const int fc = fragment(c.node_c), ft = fragment(c.node_t);
+        const Contact &c  = *cp;
+        const int      fc = fragment(c.node_c), ft = fragment(c.node_t);
         if ((fc >= 0 || ft >= 0) &&
             label(c.node_c, c.owner_c) != label(c.node_t, c.owner_t))
           {
@@ -120,7 +121,7 @@ namespace fdem
     wt.resize(contacts.size());
     for (std::size_t k = 0; k < contacts.size(); ++k)
       {
-        auto &c = contacts[k];
+        auto &c = *contacts[k];
         c.brake = c.dashpot    = 0;
         const int           fc = fragment(c.node_c), ft = fragment(c.node_t);
         const std::uint32_t lc = label(c.node_c, c.owner_c),
@@ -225,7 +226,7 @@ namespace fdem
           {
             if (!contact_supported[pair_contacts[i]])
               continue;
-            const auto &c = contacts[pair_contacts[i]];
+            const auto &c = *contacts[pair_contacts[i]];
             for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
               {
                 const auto [p, w] = levers[l];
@@ -365,7 +366,7 @@ namespace fdem
         const int q = contact_pair[k];
         if (q < 0)
           continue;
-        auto &c = contacts[k];
+        auto &c = *contacts[k];
         c.brake = brake[q] * c.N / pairs[q].N;
         // The brake lowers the normal force the fragments feel, and with
         // it the cap of the tangential force: friction beyond it is given

@@ -253,18 +253,14 @@ namespace fdem
       // scheme's kinetic energy takes (with the new ones alone the work
       // is biased by dt^2 f M^-1 f / 2 per step, first order in dt).
       double vt_old = 0;
-      // For RigidBodyContactDamping: the cap of T, the first node of the
-      // first target, the other owner, the force-weighted point and the
-      // two sides' velocities there (old half-step).
-      double       Tmax   = 0;
-      unsigned int node_t = 0, other = 0;
-      double       P[2] = {0, 0}, vc[2] = {0, 0}, vt[2] = {0, 0};
-      double       t[2] = {0, 0}, n[2] = {0, 0};
-      unsigned int begin = 0, end = 0; // into levers
-      double       normal      = 0;
-      int          joint_point = -1;
-      unsigned int tri         = 0; // the contactor triangle
-      unsigned int key         = 0;
+      // What RigidBodyContactDamping takes of it (the cap of T, the first
+      // node of the first target, the other owner, the force-weighted point
+      // and the two sides' velocities there (old half-step), the frame, the
+      // normal force, its levers), kept here rather than copied for it.
+      RigidBodyContactDamping::Contact dc;
+      int                              joint_point = -1;
+      unsigned int                     tri = 0; // the contactor triangle
+      unsigned int                     key = 0;
     };
 
     void
@@ -366,13 +362,13 @@ namespace fdem
     std::vector<ContactChunk> contact_chunks;
 
     double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0;
-    RigidBodyContactDamping                       rigid_damping;
-    std::vector<RigidBodyContactDamping::Contact> damped_contacts;
-    unsigned int                                  active_pairs   = 0;
-    double                                        seconds_total  = 0;
-    double                                        seconds_search = 0;
-    double                                        sum_normal     = 0;
-    Overlap                                       largest_overlap_;
+    RigidBodyContactDamping                         rigid_damping;
+    std::vector<RigidBodyContactDamping::Contact *> damped_contacts;
+    unsigned int                                    active_pairs   = 0;
+    double                                          seconds_total  = 0;
+    double                                          seconds_search = 0;
+    double                                          sum_normal     = 0;
+    Overlap                                         largest_overlap_;
   };
 } // namespace fdem
 

@@ -93,12 +93,13 @@ namespace fdem
     using Levers = std::vector<std::pair<unsigned int, double>>;
 
     // Adds the forces of the step for `contacts` (the active contacts, in
-    // a fixed order) to s.fx, s.fy.
+    // a fixed order; the caller's records, whose brake and dashpot this
+    // fills) to s.fx, s.fy.
     void
-    add_forces(NodalState           &s,
-               double                dt,
-               std::vector<Contact> &contacts,
-               const Levers         &levers);
+    add_forces(NodalState                   &s,
+               double                        dt,
+               const std::vector<Contact *> &contacts,
+               const Levers                 &levers);
 
     // The work of the forces of the step (exact, from the rigid modes).
     void
