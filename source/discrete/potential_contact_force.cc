@@ -92,7 +92,7 @@ namespace fdem
             {
               // Written in place: a record built on the stack and copied
               // in stalled on its store forwarding (perf annotate).
-              NodalAdd &a = out.adds.emplace_back();
+              NodalAdd &a = out.adds->emplace_back();
               a.node      = p;
               a.gx        = gx;
               a.gy        = gy;
@@ -125,7 +125,6 @@ namespace fdem
       }
     for (auto &c : contact_chunks)
       {
-        c.adds.clear();
         c.wall_adds.clear();
         c.removed.clear();
         c.levers.clear();
@@ -156,9 +155,12 @@ namespace fdem
                         });
     const double *box      = tri_box.data();
     const auto    contacts = [&](const std::size_t k0, const std::size_t k1) {
-      ContactChunk &out = contact_chunks[k0 / keys_per_chunk];
-      out.k0            = k0;
-      out.k1            = k1;
+      const std::size_t chunk = k0 / keys_per_chunk;
+      ContactChunk     &out   = contact_chunks[chunk];
+      out.k0                  = k0;
+      out.k1                  = k1;
+      out.adds                = &batch_adds[chunk % batch_adds.size()];
+      out.adds->clear();
       // The pairs of one contact, in a buffer kept by each thread across
       // chunks and steps (it was allocated per chunk, every step).
       thread_local std::vector<PairForce> pf;
@@ -392,44 +394,63 @@ namespace fdem
         if (v.capacity() > 64 && v.capacity() > 4 * v.size())
           v.shrink_to_fit();
       };
-      trim(out.adds);
+      trim(*out.adds);
       trim(out.wall_adds);
       trim(out.removed);
       trim(out.levers);
       trim(out.pend);
     };
-    // for_range hands the whole range to one call on one thread.
-    parallel::for_range(n_keys, contacts, keys_per_chunk);
-
+    // The chunks in batches: each batch's chunks on the threads, then
+    // their lists added in chunk order (for_range hands a range of one
+    // chunk, or everything on one thread, to one call).
+    const std::size_t n_chunks = contact_chunks.size();
+    const std::size_t batch    = std::min(n_chunks, chunks_per_batch);
+    batch_adds.resize(std::max<std::size_t>(batch, 1));
     walls_.clear_step();
-    for (auto &c : contact_chunks)
+    for (std::size_t c0 = 0; c0 < n_chunks; c0 += batch)
       {
-        walls_.append(c.wall_adds);
-        if (c.overlap.a > largest_overlap_.a)
-          largest_overlap_ = c.overlap;
-        for (const auto &a : c.adds)
+        const std::size_t c1 = std::min(n_chunks, c0 + batch);
+        const std::size_t b0 = c0 * keys_per_chunk;
+        const std::size_t b1 = std::min(n_keys, c1 * keys_per_chunk);
+        parallel::for_range(
+          b1 - b0,
+          [&](const std::size_t k0, const std::size_t k1) {
+            contacts(b0 + k0, b0 + k1);
+          },
+          keys_per_chunk);
+        for (std::size_t ic = c0; ic < c1; ++ic)
           {
-            fx[a.node] += a.gx;
-            fy[a.node] += a.gy;
-          }
-        const unsigned int offset = levers.size();
-        if (contact_chunks.size() == 1)
-          {
-            // One chunk: its lists become the step's, and take the step's
-            // storage back at the next step (a copy held them twice).
-            levers  = std::move(c.levers);
-            removed = std::move(c.removed);
-          }
-        else
-          {
-            levers.insert(levers.end(), c.levers.begin(), c.levers.end());
-            removed.insert(removed.end(), c.removed.begin(), c.removed.end());
-          }
-        active_pairs += c.active_pairs;
-        for (auto &pd : c.pend)
-          {
-            pd.dc.lever_begin += offset;
-            pd.dc.lever_end += offset;
+            auto &c = contact_chunks[ic];
+
+            walls_.append(c.wall_adds);
+            if (c.overlap.a > largest_overlap_.a)
+              largest_overlap_ = c.overlap;
+            for (const auto &a : *c.adds)
+              {
+                fx[a.node] += a.gx;
+                fy[a.node] += a.gy;
+              }
+            const unsigned int offset = levers.size();
+            if (contact_chunks.size() == 1)
+              {
+                // One chunk: its lists become the step's, and take the step's
+                // storage back at the next step (a copy held them twice).
+                levers  = std::move(c.levers);
+                removed = std::move(c.removed);
+              }
+            else
+              {
+                levers.insert(levers.end(), c.levers.begin(), c.levers.end());
+                removed.insert(removed.end(),
+                               c.removed.begin(),
+                               c.removed.end());
+              }
+            active_pairs += c.active_pairs;
+            for (auto &pd : c.pend)
+              {
+                pd.dc.lever_begin += offset;
+                pd.dc.lever_end += offset;
+              }
           }
       }
     for (const auto &c : contact_chunks)

@@ -350,7 +350,7 @@ namespace fdem
     WallLoads walls_;
     struct ContactChunk
     {
-      std::vector<NodalAdd>                        adds;
+      std::vector<NodalAdd>                       *adds = nullptr;
       std::vector<WallAdd>                         wall_adds;
       std::vector<NodalForce>                      removed;
       std::vector<std::pair<unsigned int, double>> levers;
@@ -360,6 +360,12 @@ namespace fdem
       Overlap overlap; // deepest in this chunk, first in loop order
     };
     std::vector<ContactChunk> contact_chunks;
+    // The nodal force lists of a batch of chunks, which are computed on the
+    // threads and then added before the next batch: what the lists hold at
+    // once is bounded by the batch, not by the contacts of the step (on
+    // two threads they were a tenth of a cracking body's memory).
+    static constexpr std::size_t       chunks_per_batch = 256;
+    std::vector<std::vector<NodalAdd>> batch_adds;
 
     double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0;
     RigidBodyContactDamping                         rigid_damping;
