@@ -272,6 +272,7 @@ namespace fdem
         const unsigned int *nd = &node_list[4 * i];
         Kinematics          kin;
         bool                have_kin = false;
+        PointState         *trial    = nullptr; // where the law's states go
         if (state[i] == intact_state)
           {
             const IntactReach &r  = reach[i];
@@ -324,34 +325,22 @@ namespace fdem
                 continue;
               }
             // Beyond the strength (Mohr-Coulomb with tension cut-off) at
-            // one end at least: the interface starts to soften.
+            // one end at least: the interface starts to soften. Its trial
+            // states wait in the chunk's list until end_step gives it a
+            // softening slot.
             Newly &nw = newly.emplace_back();
             nw.i      = i;
-            if (!have_kin)
-              kinematics(nd, x, y, kin);
-            double sg[2], ta[2];
-            for (unsigned int e = 0; e < 2; ++e)
-              {
-                evaluate(i, kin.o[e], kin.s[e], 0., true, nw.trial[e]);
-                sg[e] = nw.trial[e].sigma;
-                ta[e] = nw.trial[e].tau;
-              }
-            const double w = 0.5 * length[i];
-            for (unsigned int e = 0; e < 2; ++e)
-              put(i,
-                  nd,
-                  e,
-                  w * (sg[e] * kin.nx + ta[e] * kin.tx),
-                  w * (sg[e] * kin.ny + ta[e] * kin.ty));
-            continue;
+            trial     = nw.trial;
           }
         if (!have_kin)
           kinematics(nd, x, y, kin);
         double sg[2], ta[2];
         // (Intact interfaces that are not over their strength are done
-        // above: this one has started to soften, or dt = 0.)
+        // above: this one is softening, starts to, or dt = 0.)
         Softening *sf =
           state[i] == damaged_state ? &softening_states[slot[i]] : nullptr;
+        if (sf)
+          trial = sf->trial;
         if (sf && torn(nd, x, y, kin, length[i]))
           {
             // A softening interface whose faces have turned far from each
@@ -375,7 +364,7 @@ namespace fdem
           for (unsigned int e = 0; e < 2; ++e)
             {
               PointState  tmp;
-              PointState &p = grow && sf ? sf->trial[e] : tmp;
+              PointState &p = grow && trial ? trial[e] : tmp;
               evaluate(
                 i, kin.o[e], kin.s[e], sf ? sf->previous[e].D : 0., grow, p);
               sg[e] = p.sigma;

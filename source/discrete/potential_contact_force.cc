@@ -267,7 +267,7 @@ namespace fdem
 
           // Dissipative impact law on the normalised overlap a.
           const double a = Nn / (law.penalty * tri_length[ci]);
-          pd.h.a_max     = std::max(a, old.a_max);
+          pd.a_max       = std::max(a, old.a_max);
           if (a > out.overlap.a)
             {
               out.overlap.a     = a;
@@ -301,8 +301,6 @@ namespace fdem
             TangentialSpring::update(old.T, old.k, kt, du, Tmax, settling_);
           const double T = sp.T;
           pd.slip        = sp.slip;
-          pd.h.T         = T;
-          pd.h.k         = kt;
           pd.dc.T        = T;
           pd.dc.kt       = kt;
           pd.dc.Tmax     = sp.Tmax;
@@ -508,23 +506,23 @@ namespace fdem
           double E0 = 0;
           if (o < committed.size() && committed[o].key == k)
             E0 = E_of(committed[o++].h);
-          const double E1 = 0.5 * pd.h.T * pd.h.T / pd.h.k;
+          const double E1 = 0.5 * pd.dc.T * pd.dc.T / pd.dc.kt;
           double       vt = 0;
           for (unsigned int q = pd.dc.lever_begin; q < pd.dc.lever_end; ++q)
             {
               const auto &[p, c] = levers[q];
               vt += c * (pd.dc.t[0] * s.vx[p] + pd.dc.t[1] * s.vy[p]);
             }
-          const double work_t = pd.h.T * 0.5 * (vt + pd.vt_old) * last_dt;
+          const double work_t = pd.dc.T * 0.5 * (vt + pd.vt_old) * last_dt;
           const double d      = -work_t - (E1 - E0);
           (pd.joint_point >= 0 ? dissipated_joint : dissipated_friction) += d;
           key_slot[k] = next_committed.size();
-          next_committed.push_back({k, pd.h});
+          next_committed.push_back({k, {pd.dc.T, pd.a_max, pd.dc.kt}});
           if (pd.joint_point >= 0)
             {
               auto &jp = joint_points_[pd.joint_point];
               jp.slip += pd.slip;
-              jp.shear      = pd.h.T;
+              jp.shear      = pd.dc.T;
               jp.normal     = pd.dc.N;
               jp.in_contact = true;
               jp.touched    = true;

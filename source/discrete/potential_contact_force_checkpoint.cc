@@ -40,10 +40,10 @@ namespace fdem
     transfer_member(g, loading, "history_T", history, &History::T);
     transfer_member(g, loading, "history_a_max", history, &History::a_max);
     transfer_member(g, loading, "history_k", history, &History::k);
-    if (loading && history.size() != key_group.size())
-      throw InputError(g.file() + ": bad contact state in the checkpoint");
     if (loading)
       {
+        if (history.size() != key_group.size())
+          throw InputError(g.file() + ": bad contact state in the checkpoint");
         // The contacts of the saved step: the keys whose history is not
         // the initial one.
         committed.clear();

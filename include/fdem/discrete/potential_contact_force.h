@@ -244,8 +244,9 @@ namespace fdem
     };
     struct Pending
     {
-      History h;
-      double  slip = 0;
+      // The new history is (dc.T, a_max, dc.kt).
+      double a_max = 0;
+      double slip  = 0;
       // Relative tangential velocity at the contact with the old
       // half-step velocities: the work of the contact's forces over
       // the step uses the mean of the old and new half-step velocities,
@@ -253,10 +254,11 @@ namespace fdem
       // scheme's kinetic energy takes (with the new ones alone the work
       // is biased by dt^2 f M^-1 f / 2 per step, first order in dt).
       double vt_old = 0;
-      // What RigidBodyContactDamping takes of it (the cap of T, the first
-      // node of the first target, the other owner, the force-weighted point
-      // and the two sides' velocities there (old half-step), the frame, the
-      // normal force, its levers), kept here rather than copied for it.
+      // The contact as RigidBodyContactDamping takes it (tangential force
+      // T, its cap, the stick stiffness kt, the first node of the first
+      // target, the other owner, the force-weighted point and the two
+      // sides' velocities there (old half-step), the frame, the normal
+      // force N, its levers), kept here rather than copied for it.
       RigidBodyContactDamping::Contact dc;
       int                              joint_point = -1;
       unsigned int                     tri = 0; // the contactor triangle
