@@ -111,10 +111,26 @@ namespace fdem
     // predict the rigid motion at the end of the step.
     fragments->accelerations(s, loaded, rigid);
 
+    // A pair keeps its cycle through short losses of contact (the surface
+    // of a stiff body chatters within one impact); it is forgotten only
+    // after a long separation, and a new approach starts a new cycle. A
+    // forgotten cycle is one last seen more than forget_after steps ago
+    // (stale() below, when the pair's cycle is read); the map is swept of them
+    // now and then only, as a pass over it in every step cost more than
+    // the rest of the damping in a cracking body.
+    const auto stale = [&s](const Cycle &c) {
+      return s.step - c.last_step > forget_after;
+    };
+    if (s.step % forget_after == 0)
+      cycles.erase_if(
+        [&](const std::uint64_t, const Cycle &c) { return stale(c); });
+
     // The pairs of the step (sums over their contacts), in buffers kept
-    // from step to step.
+    // from step to step. A pair is found by its cycle, which holds its
+    // index in this step's list: one look-up per contact.
     pairs.clear();
-    pair_of.clear();
+    ++pass;
+    const unsigned long cycles_layout = cycles.generation();
     contact_pair.assign(contacts.size(), -1);
     contact_supported.assign(contacts.size(), 0);
     wn.resize(contacts.size());
@@ -166,15 +182,18 @@ namespace fdem
         // Sides in the order of the key, so that a pair's sums do not
         // depend on which side was the contactor.
         const std::uint64_t key = pair_key(lc, lt);
-        auto                it  = pair_of.find(key);
-        if (it == pair_of.end())
+        Cycle &cycle = cycles[key];
+        if (cycle.pass != pass)
           {
-            it = pair_of.emplace(key, pairs.size()).first;
+            // The pair's first contact in this step.
+            cycle.pass = pass;
+            cycle.pair = pairs.size();
             pairs.push_back(Pair());
-            pairs.back().key = key;
+            pairs.back().key   = key;
+            pairs.back().cycle = &cycle;
           }
-        auto &p         = pairs[it->second];
-        contact_pair[k] = it->second;
+        auto &p         = pairs[cycle.pair];
+        contact_pair[k] = cycle.pair;
         p.N += c.N;
         p.Nw += c.N * wn[k];
         p.Ndw += c.N * dw;
@@ -198,6 +217,11 @@ namespace fdem
               sgn * c.N * ((c.P[0] - r.x) * c.n[1] - (c.P[1] - r.y) * c.n[0]);
           }
       }
+
+    // The map grew while the pairs were listed: their cycles moved.
+    if (cycles.generation() != cycles_layout)
+      for (auto &p : pairs)
+        p.cycle = cycles.find(p.key);
 
     // The supported bodies' nodes at each pair's contacts, which take the
     // reactions: their inverse mass for an impulse distributed like the
@@ -270,19 +294,6 @@ namespace fdem
     // rate, and cancels at most the contact's own push N dt.
     brake.assign(pairs.size(), 0.);
     dash_beta.assign(pairs.size(), 0.);
-    // A pair keeps its cycle through short losses of contact (the surface
-    // of a stiff body chatters within one impact); it is forgotten only
-    // after a long separation, and a new approach starts a new cycle. A
-    // forgotten cycle is one last seen more than forget_after steps ago
-    // (stale() below, when the pair is looked up); the map is swept of them
-    // now and then only, as a pass over it in every step cost more than
-    // the rest of the damping in a cracking body.
-    const auto stale = [&s](const Cycle &c) {
-      return s.step - c.last_step > forget_after;
-    };
-    if (s.step % forget_after == 0)
-      for (auto it = cycles.begin(); it != cycles.end();)
-        it = stale(it->second) ? cycles.erase(it) : std::next(it);
     for (std::size_t q = 0; q < pairs.size(); ++q)
       {
         const auto &p = pairs[q];
@@ -305,7 +316,7 @@ namespace fdem
         // held it): a new approach then starts the next cycle. A dip of w
         // within one impact (a stiff or rotating body rocks on its
         // contacts) keeps the cycle and its largest approach.
-        auto &cycle = cycles[p.key];
+        auto &cycle = *p.cycle;
         if (stale(cycle))
           cycle = Cycle();
         // A new approach after the pair left contact in a rebound is a new
@@ -530,12 +541,12 @@ namespace fdem
     std::vector<unsigned char> rebound;
     if (!loading)
       {
-        for (const auto &[k, c] : cycles)
-          keys.push_back(k);
+        cycles.for_each(
+          [&](const std::uint64_t k, const Cycle &) { keys.push_back(k); });
         std::sort(keys.begin(), keys.end());
         for (const auto k : keys)
           {
-            const auto &c = cycles.at(k);
+            const auto &c = *cycles.find(k);
             approach.push_back(c.approach);
             rebound.push_back(c.rebound + 2 * c.capped + 4 * c.first);
             last.push_back(c.last_step);

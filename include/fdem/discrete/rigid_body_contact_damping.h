@@ -1,11 +1,11 @@
 #ifndef fdem_discrete_rigid_body_contact_damping_h
 #define fdem_discrete_rigid_body_contact_damping_h
 
+#include <fdem/base/flat_map.h>
 #include <fdem/base/nodal_state.h>
 #include <fdem/discrete/free_fragments.h>
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace fdem
@@ -143,15 +143,22 @@ namespace fdem
       unsigned long last_step = 0;
       bool          capped    = false; // the rebound reached its cap
       bool          first     = true;  // the first cycle of an event
+      // The pass of add_forces() that last listed the pair, and its index
+      // in that pass's list of pairs (not checkpointed: valid only within
+      // one pass).
+      unsigned long pass = 0;
+      unsigned int  pair = 0;
     };
     // Steps out of contact after which a pair's cycle is forgotten.
     static constexpr unsigned long           forget_after = 100000;
-    std::unordered_map<std::uint64_t, Cycle> cycles;
+    FlatMap<Cycle>                           cycles;
+    unsigned long                            pass = 0;
 
     // The pairs of a step: sums over their contacts.
     struct Pair
     {
       std::uint64_t key;
+      Cycle        *cycle = nullptr;
       double        N = 0, Nw = 0;
       // Per side (0, 1 in the key's order): the fragment, sum N n and
       // sum N r x n.
@@ -166,7 +173,6 @@ namespace fdem
     };
     // Buffers of add_forces(), kept so that a step allocates nothing.
     std::vector<Pair>                               pairs;
-    std::unordered_map<std::uint64_t, unsigned int> pair_of;
     std::vector<int>                                contact_pair;
     std::vector<char>   contact_supported; // a side is a supported body
     std::vector<double> wn, wt, brake, dash_beta;
