@@ -84,6 +84,16 @@ endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(roofline_probe PRIVATE -O3)
 endif()
+# The contact's narrow phase alone, on a fixed set of triangle pairs.
+add_executable(contact_pair_kernel EXCLUDE_FROM_ALL
+  ${CMAKE_SOURCE_DIR}/bench/contact_pair_kernel.cc)
+target_include_directories(contact_pair_kernel PRIVATE ${CMAKE_SOURCE_DIR}/include)
+if(FDEM_NATIVE)
+  target_compile_options(contact_pair_kernel PRIVATE -march=native)
+endif()
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(contact_pair_kernel PRIVATE -O3)
+endif()
 add_custom_target(bench
   COMMAND ${CMAKE_COMMAND} -E env FDEM_PROBE=$<TARGET_FILE:roofline_probe>
           $<TARGET_FILE:fdem_bench>

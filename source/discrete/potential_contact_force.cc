@@ -161,9 +161,12 @@ namespace fdem
       out.k1                  = k1;
       out.adds                = &batch_adds[chunk % batch_adds.size()];
       out.adds->clear();
-      // The pairs of one contact, in a buffer kept by each thread across
-      // chunks and steps (it was allocated per chunk, every step).
+      // The pairs of one contact, the first n_pf of a buffer kept by each
+      // thread across chunks and steps (it was allocated per chunk, every
+      // step), each computed in place (a copy of each pair's record into
+      // the buffer was 4 % of the contact loop).
       thread_local std::vector<PairForce> pf;
+      std::size_t                         n_pf = 0;
       for (std::size_t k = k0; k < k1; ++k)
         {
           const unsigned int ci = key_tri[k];
@@ -190,7 +193,7 @@ namespace fdem
               X[i][0] = search_.px(s, tc.point[i]);
               X[i][1] = search_.py(s, tc.point[i]);
             }
-          pf.clear();
+          n_pf = 0;
           double N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
           // Force-weighted point and the two sides' velocities there.
           double       Pw[2] = {0, 0}, vcw[2] = {0, 0}, vtw[2] = {0, 0};
@@ -210,14 +213,15 @@ namespace fdem
                   X[3 + i][0] = search_.px(s, tt.point[i]);
                   X[3 + i][1] = search_.py(s, tt.point[i]);
                 }
-              if (separated(X))
-                continue;
               const Law &law = laws[tc.owner * n_owners + tt.owner];
-              PairForce  r;
+              if (n_pf == pf.size())
+                pf.emplace_back();
+              PairForce &r = pf[n_pf];
               if (!pair_force(X, tc.free_edges, tt.free_edges, law.penalty, r))
                 continue;
-              if (pf.empty())
+              if (n_pf == 0)
                 other = tt.owner;
+              ++n_pf;
               r.target              = tj;
               const double Tc[3][2] = {{X[0][0], X[0][1]},
                                        {X[1][0], X[1][1]},
@@ -225,8 +229,8 @@ namespace fdem
               const double Tt[3][2] = {{X[3][0], X[3][1]},
                                        {X[4][0], X[4][1]},
                                        {X[5][0], X[5][1]}};
-              barycentric(Tc, r.P, r.bc);
-              barycentric(Tt, r.P, r.bt);
+              barycentric(Tc, r.area2[0], r.P, r.bc);
+              barycentric(Tt, r.area2[1], r.P, r.bt);
               for (unsigned int d = 0; d < 2; ++d)
                 {
                   double vc = 0, vt = 0;
@@ -243,7 +247,6 @@ namespace fdem
               N[0] += r.F[0];
               N[1] += r.F[1];
               wsum += r.w;
-              pf.push_back(r);
             }
           const int jp =
             tri_joint_point[ci] >= 0 &&
@@ -253,14 +256,14 @@ namespace fdem
                  -1;
           // Contact lost (or none): the energy of the stick spring is
           // released in end_step().
-          if (pf.empty())
+          if (n_pf == 0)
             continue;
           Pending pd;
           pd.joint_point = jp;
           pd.tri         = ci;
           pd.key         = k;
           const Law &law = laws[tc.owner * n_owners + other];
-          out.active_pairs += pf.size();
+          out.active_pairs += n_pf;
           const double Nn = std::sqrt(N[0] * N[0] + N[1] * N[1]);
           const double nx = Nn > 0 ? N[0] / Nn : 0, ny = Nn > 0 ? N[1] / Nn : 0;
           const double tx = -ny, ty = nx;
@@ -324,9 +327,10 @@ namespace fdem
           pd.dc.n[1]        = ny;
           pd.dc.lever_begin = out.levers.size();
 
-          for (const auto &r : pf)
+          for (std::size_t ip = 0; ip < n_pf; ++ip)
             {
-              const auto  &tt = tris[r.target];
+              const PairForce &r  = pf[ip];
+              const auto      &tt = tris[r.target];
               const double om = r.w / wsum;
               // A pair with a wall: its forces on the body are kept for
               // what the wall receives.

@@ -24,14 +24,16 @@ namespace fdem
       return (a[0] - o[0]) * (b[1] - o[1]) - (b[0] - o[0]) * (a[1] - o[1]);
     }
 
-    // Barycentric coordinates of P in the counter-clockwise triangle T,
-    // clipped to [0, 1] (P is in the overlap of two triangles, so only
-    // round-off takes it outside).
+    // Barycentric coordinates of P in the counter-clockwise triangle T of
+    // twice the area area2, clipped to [0, 1] (P is in the overlap of two
+    // triangles, so only round-off takes it outside).
     inline void
-    barycentric(const double T[3][2], const double *P, double b[3])
+    barycentric(const double T[3][2],
+                const double area2,
+                const double *P,
+                double        b[3])
     {
-      const double area2 = cross(T[0], T[1], T[2]);
-      double       sum   = 0;
+      double sum = 0;
       for (unsigned int j = 0; j < 3; ++j)
         {
           b[j] = std::max(0., cross(P, T[(j + 1) % 3], T[(j + 2) % 3]) / area2);
@@ -40,32 +42,50 @@ namespace fdem
       for (unsigned int j = 0; j < 3; ++j)
         b[j] = sum > 0 ? b[j] / sum : 1. / 3;
     }
-
-    // Along the contactor edge A + s (B - A), s in [0, 1], the potential of
-    // the target triangle T (counter-clockwise) is phi = 3 min_j b_j, b_j
-    // its barycentric coordinates, linear in s. Integrates phi (1 - s),
-    // phi s and phi b_j over the part of the edge inside T. phi is linear
-    // between the points where two b_j are equal, so Simpson's rule on those
-    // pieces is exact for the quadratic integrands.
-    [[gnu::always_inline]] inline bool
-    edge_integrals(const double *A,
-                   const double *B,
-                   const double  T[3][2],
-                   double       &I0,
-                   double       &I1,
-                   double        Ib[3])
+    inline void
+    barycentric(const double T[3][2], const double *P, double b[3])
     {
-      const double area2 = cross(T[0], T[1], T[2]);
-      if (!(area2 > 0))
-        return false;
-      double bA[3], bB[3], d[3];
+      barycentric(T, cross(T[0], T[1], T[2]), P, b);
+    }
+
+    // Twice the signed areas of the sub-triangles of T that the points
+    // Q[0..2] make with its edges: c[i][j] for point i and the edge
+    // (T[j+1], T[j+2]) opposite vertex j, positive inside. Over twice the
+    // area of T they are the points' barycentric coordinates; a point with
+    // c[i][j] <= 0 is on or behind that edge.
+    [[gnu::always_inline]] inline void
+    sub_areas(const double (*T)[2], const double (*Q)[2], double c[3][3])
+    {
       for (unsigned int j = 0; j < 3; ++j)
         {
-          const unsigned int k = (j + 1) % 3, l = (j + 2) % 3;
-          bA[j] = cross(A, T[k], T[l]) / area2;
-          bB[j] = cross(B, T[k], T[l]) / area2;
-          d[j]  = bB[j] - bA[j];
+          const double *a = T[(j + 1) % 3], *b = T[(j + 2) % 3];
+          const double  ex = b[0] - a[0], ey = b[1] - a[1];
+          for (unsigned int i = 0; i < 3; ++i)
+            c[i][j] = ex * (Q[i][1] - a[1]) - (Q[i][0] - a[0]) * ey;
         }
+    }
+
+    // Along the contactor edge from A to B, s in [0, 1], the potential of
+    // the target triangle is phi = 3 min_j b_j, b_j the barycentric
+    // coordinates (bA at A, bB at B), linear in s. Integrates phi (1 - s),
+    // phi s and phi b_j over the part of the edge inside the triangle. phi
+    // is linear between the points where two b_j are equal, so Simpson's
+    // rule on those pieces is exact for the quadratic integrands. Without
+    // branches on the data past the edge's clipping: the crossings outside
+    // the clipped part are put at its end (a piece of length zero adds
+    // nothing), the three sorted by a network, and the pieces' Simpson
+    // weights summed per point (the breakpoints shared by two pieces are
+    // evaluated once).
+    [[gnu::always_inline]] inline bool
+    edge_integrals(const double bA[3],
+                   const double bB[3],
+                   double      &I0,
+                   double      &I1,
+                   double       Ib[3])
+    {
+      double d[3];
+      for (unsigned int j = 0; j < 3; ++j)
+        d[j] = bB[j] - bA[j];
       double s0 = 0, s1 = 1;
       for (unsigned int j = 0; j < 3; ++j)
         if (d[j] == 0)
@@ -83,55 +103,77 @@ namespace fdem
           }
       if (!(s1 > s0))
         return false;
-      double       br[5];
-      unsigned int n = 0;
-      br[n++]        = s0;
-      for (unsigned int j = 0; j < 3; ++j)
-        for (unsigned int k = j + 1; k < 3; ++k)
-          {
-            const double den = d[j] - d[k];
-            if (den != 0)
-              {
-                const double sc = (bA[k] - bA[j]) / den;
-                if (sc > s0 && sc < s1)
-                  br[n++] = sc;
-              }
-          }
-      br[n++] = s1;
-      for (unsigned int i = 1; i < n; ++i)
-        for (unsigned int j = i; j > 0 && br[j] < br[j - 1]; --j)
-          std::swap(br[j], br[j - 1]);
-      I0 = I1 = Ib[0] = Ib[1] = Ib[2] = 0;
-      for (unsigned int q = 0; q + 1 < n; ++q)
+      double             m[3];
+      const unsigned int pj[3] = {0, 0, 1}, pk[3] = {1, 2, 2};
+      for (unsigned int q = 0; q < 3; ++q)
         {
-          const double sa = br[q], sb = br[q + 1];
-          if (!(sb > sa))
-            continue;
-          const double h     = (sb - sa) / 6;
-          const double sp[3] = {sa, 0.5 * (sa + sb), sb};
-          const double wp[3] = {h, 4 * h, h};
-          for (unsigned int r = 0; r < 3; ++r)
-            {
-              const double s = sp[r];
-              double       b[3];
-              for (unsigned int j = 0; j < 3; ++j)
-                b[j] = bA[j] + s * d[j];
-              const double phi = 3 * std::max(0., std::min({b[0], b[1], b[2]}));
-              const double w   = wp[r] * phi;
-              I0 += w * (1 - s);
-              I1 += w * s;
-              for (unsigned int j = 0; j < 3; ++j)
-                Ib[j] += w * b[j];
-            }
+          const unsigned int j = pj[q], k = pk[q];
+          const double       den = d[j] - d[k];
+          const double       sc  = (bA[k] - bA[j]) / (den != 0 ? den : 1.);
+          m[q] = (den != 0) & (sc > s0) & (sc < s1) ? sc : s1;
+        }
+      const double lo0 = std::min(m[0], m[1]), hi0 = std::max(m[0], m[1]);
+      const double lo = std::min(lo0, m[2]), t = std::max(lo0, m[2]);
+      const double mid = std::min(hi0, t), hi = std::max(hi0, t);
+      const double br[5] = {s0, lo, mid, hi, s1};
+      // Simpson on each piece: h at its ends, 4 h at its middle.
+      double sp[9], wp[9];
+      for (unsigned int q = 0; q < 4; ++q)
+        {
+          const double h = (br[q + 1] - br[q]) / 6;
+          sp[q]          = br[q];
+          sp[5 + q]      = 0.5 * (br[q] + br[q + 1]);
+          wp[5 + q]      = 4 * h;
+          wp[q]          = (q > 0 ? wp[q] : 0) + h;
+          wp[q + 1]      = h;
+        }
+      sp[4] = s1;
+      I0 = I1 = Ib[0] = Ib[1] = Ib[2] = 0;
+      for (unsigned int r = 0; r < 9; ++r)
+        {
+          const double s = sp[r];
+          double       b[3];
+          for (unsigned int j = 0; j < 3; ++j)
+            b[j] = bA[j] + s * d[j];
+          const double phi = 3 * std::max(0., std::min({b[0], b[1], b[2]}));
+          const double w   = wp[r] * phi;
+          I0 += w * (1 - s);
+          I1 += w * s;
+          for (unsigned int j = 0; j < 3; ++j)
+            Ib[j] += w * b[j];
         }
       return I0 + I1 > 0;
+    }
+
+    // The same along the edge from A to B of the target triangle T
+    // (counter-clockwise).
+    inline bool
+    edge_integrals(const double *A,
+                   const double *B,
+                   const double  T[3][2],
+                   double       &I0,
+                   double       &I1,
+                   double        Ib[3])
+    {
+      const double area2 = cross(T[0], T[1], T[2]);
+      if (!(area2 > 0))
+        return false;
+      const double Q[2][2] = {{A[0], A[1]}, {B[0], B[1]}};
+      double       bA[3], bB[3];
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          const unsigned int k = (j + 1) % 3, l = (j + 2) % 3;
+          bA[j] = cross(Q[0], T[k], T[l]) / area2;
+          bB[j] = cross(Q[1], T[k], T[l]) / area2;
+        }
+      return edge_integrals(bA, bB, I0, I1, Ib);
     }
 
     // The normal force of one pair of triangles: the first three points are
     // the contactor c, the last three the target t; each acts as contactor
     // with its free edges in turn. f: forces on the six points; F: their sum
     // on c; P: the force-weighted point of application; w: the total force
-    // magnitude sum.
+    // magnitude sum; area2: twice the areas of c and t.
     struct PairForce
     {
       double       f[6][2];
@@ -140,6 +182,7 @@ namespace fdem
       double       w;
       unsigned int target;
       double       bc[3], bt[3];
+      double       area2[2];
     };
 
     // Whether the closed half-plane behind one edge of a triangle holds
@@ -148,28 +191,33 @@ namespace fdem
     // normals suffice). Triangles that only touch are separated too: the
     // potential of a triangle vanishes on its boundary, so their contact
     // force is zero. X as in pair_force(), both counter-clockwise.
+    // sub_areas of each triangle's points in the other: c_in_t[i][j] <= 0
+    // for every point i of c puts c behind edge j of t.
+    inline bool
+    separated(const double c_in_t[3][3], const double t_in_c[3][3])
+    {
+      bool out = false;
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          out |= (c_in_t[0][j] <= 0) & (c_in_t[1][j] <= 0) &
+                 (c_in_t[2][j] <= 0);
+          out |= (t_in_c[0][j] <= 0) & (t_in_c[1][j] <= 0) &
+                 (t_in_c[2][j] <= 0);
+        }
+      return out;
+    }
     inline bool
     separated(const double X[6][2])
     {
-      for (unsigned int o = 0; o < 6; o += 3)
-        {
-          const unsigned int other = 3 - o;
-          for (unsigned int e = 0; e < 3; ++e)
-            {
-              const double *a  = X[o + e];
-              const double *b  = X[o + (e + 1) % 3];
-              const double  nx = b[1] - a[1], ny = a[0] - b[0]; // outward
-              const double  d   = nx * a[0] + ny * a[1];
-              bool          out = true;
-              for (unsigned int k = 0; k < 3; ++k)
-                out &= nx * X[other + k][0] + ny * X[other + k][1] >= d;
-              if (out)
-                return true;
-            }
-        }
-      return false;
+      double c_in_t[3][3], t_in_c[3][3];
+      sub_areas(X + 3, X, c_in_t);
+      sub_areas(X, X + 3, t_in_c);
+      return separated(c_in_t, t_in_c);
     }
 
+    // The pair's force (false: none, also when the triangles are
+    // separated). The barycentric coordinates of each triangle's points in
+    // the other are computed once for the separation test and all edges.
     [[gnu::always_inline]] inline bool
     pair_force(const double        X[6][2],
                const unsigned char free_c,
@@ -177,34 +225,46 @@ namespace fdem
                const double        p,
                PairForce          &out)
     {
+      // in[0]: c's points in t, in[1]: t's points in c.
+      double in[2][3][3];
+      sub_areas(X + 3, X, in[0]);
+      sub_areas(X, X + 3, in[1]);
+      if (separated(in[0], in[1]))
+        return false;
+      out.area2[0] = cross(X[0], X[1], X[2]);
+      out.area2[1] = cross(X[3], X[4], X[5]);
       for (auto &f : out.f)
         f[0] = f[1] = 0;
       double wsum = 0, Px = 0, Py = 0;
       for (unsigned int dir = 0; dir < 2; ++dir)
         {
-          const unsigned int  oc   = dir ? 3 : 0;
-          const unsigned int  ot   = dir ? 0 : 3;
-          const unsigned char mask = dir ? free_t : free_c;
-          if (!mask)
+          const unsigned int  oc    = dir ? 3 : 0;
+          const unsigned int  ot    = dir ? 0 : 3;
+          const unsigned char mask  = dir ? free_t : free_c;
+          const double        area2 = out.area2[dir ? 0 : 1];
+          if (!mask || !(area2 > 0))
             continue;
-          const double T[3][2] = {{X[ot][0], X[ot][1]},
-                                  {X[ot + 1][0], X[ot + 1][1]},
-                                  {X[ot + 2][0], X[ot + 2][1]}};
+          // Barycentric coordinates of the contactor's points in the
+          // target.
+          double b[3][3];
+          for (unsigned int i = 0; i < 3; ++i)
+            for (unsigned int j = 0; j < 3; ++j)
+              b[i][j] = in[dir][i][j] / area2;
           for (unsigned int e = 0; e < 3; ++e)
             {
               if (!(mask & (1u << e)))
                 continue;
-              const unsigned int a = oc + e, b = oc + (e + 1) % 3;
+              const unsigned int a = oc + e, bn = oc + (e + 1) % 3;
               double             I0, I1, Ib[3];
-              if (!edge_integrals(X[a], X[b], T, I0, I1, Ib))
+              if (!edge_integrals(b[e], b[(e + 1) % 3], I0, I1, Ib))
                 continue;
               // L n, n the outward normal of the counter-clockwise edge.
-              const double nx = X[b][1] - X[a][1];
-              const double ny = -(X[b][0] - X[a][0]);
+              const double nx = X[bn][1] - X[a][1];
+              const double ny = -(X[bn][0] - X[a][0]);
               out.f[a][0] -= p * I0 * nx;
               out.f[a][1] -= p * I0 * ny;
-              out.f[b][0] -= p * I1 * nx;
-              out.f[b][1] -= p * I1 * ny;
+              out.f[bn][0] -= p * I1 * nx;
+              out.f[bn][1] -= p * I1 * ny;
               for (unsigned int j = 0; j < 3; ++j)
                 {
                   out.f[ot + j][0] += p * Ib[j] * nx;
@@ -212,8 +272,8 @@ namespace fdem
                 }
               const double w  = p * std::sqrt(nx * nx + ny * ny) * (I0 + I1);
               const double sb = I1 / (I0 + I1);
-              Px += w * (X[a][0] + sb * (X[b][0] - X[a][0]));
-              Py += w * (X[a][1] + sb * (X[b][1] - X[a][1]));
+              Px += w * (X[a][0] + sb * (X[bn][0] - X[a][0]));
+              Py += w * (X[a][1] + sb * (X[bn][1] - X[a][1]));
               wsum += w;
             }
         }
