@@ -442,10 +442,17 @@ namespace fdem
               }
             else
               {
+                // Copied into the step's lists and let go: the chunks'
+                // lists and the step's would otherwise all be held at the
+                // contacts' peak (on two threads a tenth of a cracking
+                // body's memory); only the lists of the batch being
+                // computed exist beside the step's.
                 levers.insert(levers.end(), c.levers.begin(), c.levers.end());
                 removed.insert(removed.end(),
                                c.removed.begin(),
                                c.removed.end());
+                std::vector<std::pair<unsigned int, double>>().swap(c.levers);
+                std::vector<NodalForce>().swap(c.removed);
               }
             active_pairs += c.active_pairs;
             for (auto &pd : c.pend)

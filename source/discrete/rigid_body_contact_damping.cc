@@ -122,15 +122,25 @@ namespace fdem
       return s.step - c.last_step > forget_after;
     };
     if (s.step % forget_after == 0)
-      cycles.erase_if(
-        [&](const std::uint64_t, const Cycle &c) { return stale(c); });
+      {
+        PagedVector<Cycle> kept;
+        FlatMap<unsigned int> kept_of;
+        cycle_of.for_each([&](const std::uint64_t key, const unsigned int i) {
+          if (!stale(cycles[i]))
+            {
+              kept_of[key] = kept.size();
+              kept.push_back(cycles[i]);
+            }
+        });
+        cycles   = std::move(kept);
+        cycle_of = std::move(kept_of);
+      }
 
     // The pairs of the step (sums over their contacts), in buffers kept
     // from step to step. A pair is found by its cycle, which holds its
     // index in this step's list: one look-up per contact.
     pairs.clear();
     ++pass;
-    const unsigned long cycles_layout = cycles.generation();
     contact_pair.assign(contacts.size(), -1);
     contact_supported.assign(contacts.size(), 0);
     wn.resize(contacts.size());
@@ -182,7 +192,14 @@ namespace fdem
         // Sides in the order of the key, so that a pair's sums do not
         // depend on which side was the contactor.
         const std::uint64_t key = pair_key(lc, lt);
-        Cycle &cycle = cycles[key];
+        bool          inserted;
+        unsigned int &ci = cycle_of.insert(key, inserted);
+        if (inserted)
+          {
+            ci = cycles.size();
+            cycles.emplace_back();
+          }
+        Cycle &cycle = cycles[ci];
         if (cycle.pass != pass)
           {
             // The pair's first contact in this step.
@@ -217,11 +234,6 @@ namespace fdem
               sgn * c.N * ((c.P[0] - r.x) * c.n[1] - (c.P[1] - r.y) * c.n[0]);
           }
       }
-
-    // The map grew while the pairs were listed: their cycles moved.
-    if (cycles.generation() != cycles_layout)
-      for (auto &p : pairs)
-        p.cycle = cycles.find(p.key);
 
     // The supported bodies' nodes at each pair's contacts, which take the
     // reactions: their inverse mass for an impulse distributed like the
@@ -541,12 +553,12 @@ namespace fdem
     std::vector<unsigned char> rebound;
     if (!loading)
       {
-        cycles.for_each(
-          [&](const std::uint64_t k, const Cycle &) { keys.push_back(k); });
+        cycle_of.for_each(
+          [&](const std::uint64_t k, const unsigned int) { keys.push_back(k); });
         std::sort(keys.begin(), keys.end());
         for (const auto k : keys)
           {
-            const auto &c = *cycles.find(k);
+            const auto &c = cycles[*cycle_of.find(k)];
             approach.push_back(c.approach);
             rebound.push_back(c.rebound + 2 * c.capped + 4 * c.first);
             last.push_back(c.last_step);
@@ -569,12 +581,16 @@ namespace fdem
       throw std::runtime_error(g.file() +
                                ": bad contact cycles in the checkpoint");
     cycles.clear();
+    cycle_of.clear();
     for (std::size_t i = 0; i < keys.size(); ++i)
-      cycles[keys[i]] = {approach[i],
-                         rebound[i] % 2 != 0,
-                         true,
-                         last[i],
-                         (rebound[i] / 2) % 2 != 0,
-                         rebound[i] / 4 != 0};
+      {
+        cycle_of[keys[i]] = cycles.size();
+        cycles.push_back({approach[i],
+                          rebound[i] % 2 != 0,
+                          true,
+                          last[i],
+                          (rebound[i] / 2) % 2 != 0,
+                          rebound[i] / 4 != 0});
+      }
   }
 } // namespace fdem

@@ -17,7 +17,7 @@ namespace fdem
   // entries of the probe run back (no tombstones).
   //
   // References to values stay valid until an insertion grows the map or
-  // an entry is erased (generation()).
+  // an entry is erased.
   template <typename V>
   class FlatMap
   {
@@ -46,13 +46,6 @@ namespace fdem
         }
     }
 
-    // Changes whenever the entries move (the map grew, or one was erased):
-    // references to values taken before are then invalid.
-    unsigned long
-    generation() const
-    {
-      return generation_;
-    }
 
     V *
     find(const std::uint64_t key)
@@ -136,7 +129,6 @@ namespace fdem
         }
       slots[i].stamp = 0;
       --n;
-      ++generation_;
       return true;
     }
 
@@ -183,7 +175,6 @@ namespace fdem
     void
     grow()
     {
-      ++generation_;
       std::vector<Slot>   old = std::move(slots);
       const std::uint32_t s0  = stamp;
       const std::size_t   m   = old.empty() ? 16 : 2 * old.size();
@@ -207,7 +198,6 @@ namespace fdem
     std::size_t       mask  = 0;
     unsigned int      shift = 64;
     std::uint32_t     stamp = 1;
-    unsigned long     generation_ = 0;
   };
 } // namespace fdem
 

@@ -3,6 +3,7 @@
 
 #include <fdem/base/flat_map.h>
 #include <fdem/base/nodal_state.h>
+#include <fdem/base/paged_vector.h>
 #include <fdem/discrete/free_fragments.h>
 
 #include <cstdint>
@@ -151,8 +152,11 @@ namespace fdem
     };
     // Steps out of contact after which a pair's cycle is forgotten.
     static constexpr unsigned long           forget_after = 100000;
-    FlatMap<Cycle>                           cycles;
-    unsigned long                            pass = 0;
+    // The cycles, in pages that never move (a pair's record points to its
+    // cycle), and per pair key its cycle's index.
+    PagedVector<Cycle>    cycles;
+    FlatMap<unsigned int> cycle_of;
+    unsigned long         pass = 0;
 
     // The pairs of a step: sums over their contacts.
     struct Pair
