@@ -73,27 +73,25 @@ add_executable(fdem_bench EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/bench.cc)
 target_link_libraries(fdem_bench fdem)
 target_compile_definitions(fdem_bench PRIVATE FDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(fdem_bench)
-# The yardstick (a byte-identical copy of shared/bench/roofline_probe.cc),
-# built with the same flags as libfdem.
-add_executable(roofline_probe EXCLUDE_FROM_ALL
+# Stand-alone benchmark programs built with the same flags as libfdem
+# (deal.II's, then -O3 -march=native).
+function(fdem_standalone_bench target source)
+  add_executable(${target} EXCLUDE_FROM_ALL ${source})
+  deal_ii_setup_target(${target})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  if(FDEM_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${target} PRIVATE -O3)
+  endif()
+endfunction()
+# The yardstick (a byte-identical copy of shared/bench/roofline_probe.cc).
+fdem_standalone_bench(roofline_probe
   ${CMAKE_SOURCE_DIR}/bench/roofline/roofline_probe.cc)
-deal_ii_setup_target(roofline_probe)
-if(FDEM_NATIVE)
-  target_compile_options(roofline_probe PRIVATE -march=native)
-endif()
-if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  target_compile_options(roofline_probe PRIVATE -O3)
-endif()
 # The contact's narrow phase alone, on a fixed set of triangle pairs.
-add_executable(contact_pair_kernel EXCLUDE_FROM_ALL
+fdem_standalone_bench(contact_pair_kernel
   ${CMAKE_SOURCE_DIR}/bench/contact_pair_kernel.cc)
-target_include_directories(contact_pair_kernel PRIVATE ${CMAKE_SOURCE_DIR}/include)
-if(FDEM_NATIVE)
-  target_compile_options(contact_pair_kernel PRIVATE -march=native)
-endif()
-if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  target_compile_options(contact_pair_kernel PRIVATE -O3)
-endif()
 add_custom_target(bench
   COMMAND ${CMAKE_COMMAND} -E env FDEM_PROBE=$<TARGET_FILE:roofline_probe>
           $<TARGET_FILE:fdem_bench>
