@@ -13,8 +13,11 @@
 // Against an older kernel (before 2026-12-21's twelfth session, whose
 // caller ran separated() before pair_force()): compile this file against
 // that header with -DFDEM_SEPARATE_TEST, e.g.
-//   mkdir -p /tmp/old/fdem/discrete && git show 6b12ef6:include/fdem/discrete/contact_geometry.h > /tmp/old/fdem/discrete/contact_geometry.h
-//   g++ -O3 -march=native -DFDEM_SEPARATE_TEST -I/tmp/old bench/contact_pair_kernel.cc -o /tmp/old/kernel
+//   mkdir -p /tmp/old/fdem/discrete && git show
+//   6b12ef6:include/fdem/discrete/contact_geometry.h >
+//   /tmp/old/fdem/discrete/contact_geometry.h g++ -O3 -march=native
+//   -DFDEM_SEPARATE_TEST -I/tmp/old bench/contact_pair_kernel.cc -o
+//   /tmp/old/kernel
 #include <fdem/discrete/contact_geometry.h>
 
 #include <chrono>
@@ -28,9 +31,9 @@ int
 main(int argc, char **argv)
 {
   using namespace fdem::contact_geometry;
-  const int n       = argc > 1 ? std::atoi(argv[1]) : 4096;
-  const int repeats = argc > 2 ? std::atoi(argv[2]) : 200;
-  std::mt19937_64                        rng(3);
+  const int       n       = argc > 1 ? std::atoi(argv[1]) : 4096;
+  const int       repeats = argc > 2 ? std::atoi(argv[2]) : 200;
+  std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<double>                    X(12 * std::size_t(n));
   std::vector<unsigned char>             free_c(n), free_t(n);
@@ -40,7 +43,8 @@ main(int argc, char **argv)
       for (int t = 0; t < 2; ++t)
         {
           const double a = u(rng) * M_PI, ca = std::cos(a), sa = std::sin(a);
-          const double ox = t ? 0.5 + 0.3 * u(rng) : 0, oy = t ? 0.3 * u(rng) : 0;
+          const double ox      = t ? 0.5 + 0.3 * u(rng) : 0,
+                       oy      = t ? 0.3 * u(rng) : 0;
           const double P[3][2] = {{0, 0}, {1, 0}, {0, 1}};
           for (int i = 0; i < 3; ++i)
             {
@@ -55,8 +59,8 @@ main(int argc, char **argv)
   int    with_force = 0;
   for (int rep = 0; rep < repeats; ++rep)
     {
-      const auto t0  = std::chrono::steady_clock::now();
-      double     sum = 0;
+      const auto t0   = std::chrono::steady_clock::now();
+      double     sum  = 0;
       int        hits = 0;
       for (int k = 0; k < n; ++k)
         {

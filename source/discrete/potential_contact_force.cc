@@ -193,7 +193,7 @@ namespace fdem
               X[i][0] = search_.px(s, tc.point[i]);
               X[i][1] = search_.py(s, tc.point[i]);
             }
-          n_pf = 0;
+          n_pf        = 0;
           double N[2] = {0, 0}, wsum = 0, vr[2] = {0, 0};
           // Force-weighted point and the two sides' velocities there.
           double       Pw[2] = {0, 0}, vcw[2] = {0, 0}, vtw[2] = {0, 0};
@@ -331,7 +331,7 @@ namespace fdem
             {
               const PairForce &r  = pf[ip];
               const auto      &tt = tris[r.target];
-              const double om = r.w / wsum;
+              const double     om = r.w / wsum;
               // A pair with a wall: its forces on the body are kept for
               // what the wall receives.
               const int  wall = tt.rigid ? int(tt.owner) :

@@ -123,7 +123,7 @@ namespace fdem
     };
     if (s.step % forget_after == 0)
       {
-        PagedVector<Cycle> kept;
+        PagedVector<Cycle>    kept;
         FlatMap<unsigned int> kept_of;
         cycle_of.for_each([&](const std::uint64_t key, const unsigned int i) {
           if (!stale(cycles[i]))
@@ -192,8 +192,8 @@ namespace fdem
         // Sides in the order of the key, so that a pair's sums do not
         // depend on which side was the contactor.
         const std::uint64_t key = pair_key(lc, lt);
-        bool          inserted;
-        unsigned int &ci = cycle_of.insert(key, inserted);
+        bool                inserted;
+        unsigned int       &ci = cycle_of.insert(key, inserted);
         if (inserted)
           {
             ci = cycles.size();
@@ -553,8 +553,9 @@ namespace fdem
     std::vector<unsigned char> rebound;
     if (!loading)
       {
-        cycle_of.for_each(
-          [&](const std::uint64_t k, const unsigned int) { keys.push_back(k); });
+        cycle_of.for_each([&](const std::uint64_t k, const unsigned int) {
+          keys.push_back(k);
+        });
         std::sort(keys.begin(), keys.end());
         for (const auto k : keys)
           {

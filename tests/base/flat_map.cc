@@ -1,10 +1,10 @@
 // FlatMap (base/flat_map.h) against std::map over a long random sequence of
-// insertions, look-ups, erasures, sweeps and clears, with keys made as the
-// rigid-body contact damping makes them (packed pairs of small labels, and
-// wall labels near the top of the 32-bit range), so that the probe runs
-// are long and the backward shift of erase() is exercised across the end
-// of the table. Any entry that one holds and the other does not, or with
-// a different value, is counted; the output lists the counts.
+// insertions, look-ups and clears, with keys made as the rigid-body
+// contact damping makes them (packed pairs of small labels, and wall
+// labels near the top of the 32-bit range), so that the map grows many
+// times and its probe runs wrap around the end of the table. Any entry
+// that one holds and the other does not, or with a different value, is
+// counted; the output lists the counts.
 #include <fdem/base/flat_map.h>
 
 #include "../tests.h"
@@ -16,14 +16,14 @@
 int
 main()
 {
-  std::ofstream                   out("output");
-  std::mt19937_64                 rng(7);
-  fdem::FlatMap<long>             flat;
-  std::map<std::uint64_t, long>   ref;
-  unsigned long                   mismatches = 0, n_ops = 0;
-  const auto                      key = [&]() {
+  std::ofstream                 out("output");
+  std::mt19937_64               rng(7);
+  fdem::FlatMap<long>           flat;
+  std::map<std::uint64_t, long> ref;
+  unsigned long                 mismatches = 0, n_ops = 0;
+  const auto                    key = [&]() {
     std::uniform_int_distribution<std::uint32_t> label(0, 3000);
-    std::uint32_t a = label(rng), b = label(rng);
+    std::uint32_t                                a = label(rng), b = label(rng);
     if (rng() % 10 == 0)
       b = 0xF0000000u + rng() % 4; // a wall
     return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
@@ -63,7 +63,7 @@ main()
                 ++mismatches;
               v = ref[k] = long(rng() % 1000000);
             }
-          else if (op < 8)
+          else
             {
               const long *p  = flat.find(k);
               const auto  it = ref.find(k);
@@ -71,20 +71,9 @@ main()
                   (p != nullptr && *p != it->second))
                 ++mismatches;
             }
-          else if (flat.erase(k) != (ref.erase(k) != 0))
-            ++mismatches;
           largest = std::max(largest, ref.size());
         }
       check_all();
-      if (round % 8 == 7)
-        {
-          // A sweep, as the damping forgets old cycles.
-          const long cut = 500000;
-          flat.erase_if([&](std::uint64_t, const long v) { return v < cut; });
-          for (auto it = ref.begin(); it != ref.end();)
-            it = it->second < cut ? ref.erase(it) : std::next(it);
-          check_all();
-        }
       if (round % 13 == 12)
         {
           flat.clear();

@@ -13,11 +13,10 @@ namespace fdem
   // them one by one (the rigid-body contact damping's map of the step's
   // fragment pairs spent more in clear(), find() and operator new than in
   // its own sums: perf of a cracking body). clear() is O(1) here: a slot is
-  // in use when it carries the map's current stamp. Erasing shifts the
-  // entries of the probe run back (no tombstones).
+  // in use when it carries the map's current stamp. There is no erase: to
+  // drop entries, build a new map of those that stay.
   //
-  // References to values stay valid until an insertion grows the map or
-  // an entry is erased.
+  // References to values stay valid until an insertion grows the map.
   template <typename V>
   class FlatMap
   {
@@ -61,12 +60,6 @@ namespace fdem
             return &s.value;
         }
     }
-    const V *
-    find(const std::uint64_t key) const
-    {
-      return const_cast<FlatMap *>(this)->find(key);
-    }
-
     // The value of key, value-initialised if it was not there; `inserted`
     // says which.
     V &
@@ -79,9 +72,9 @@ namespace fdem
           Slot &s = slots[i];
           if (s.stamp != stamp)
             {
-              s.stamp  = stamp;
-              s.key    = key;
-              s.value  = V();
+              s.stamp = stamp;
+              s.key   = key;
+              s.value = V();
               ++n;
               inserted = true;
               return s.value;
@@ -100,38 +93,6 @@ namespace fdem
       return insert(key, inserted);
     }
 
-    // Removes key; false if it was not there.
-    bool
-    erase(const std::uint64_t key)
-    {
-      if (slots.empty())
-        return false;
-      std::size_t i = home(key);
-      for (;; i = (i + 1) & mask)
-        {
-          if (slots[i].stamp != stamp)
-            return false;
-          if (slots[i].key == key)
-            break;
-        }
-      // Backward shift: an entry further on in the run moves into the hole
-      // unless its home lies cyclically in (hole, its slot].
-      for (std::size_t j = (i + 1) & mask;; j = (j + 1) & mask)
-        {
-          if (slots[j].stamp != stamp)
-            break;
-          const std::size_t h = home(slots[j].key);
-          if (((j - h) & mask) >= ((j - i) & mask))
-            {
-              slots[i] = slots[j];
-              i        = j;
-            }
-        }
-      slots[i].stamp = 0;
-      --n;
-      return true;
-    }
-
     // Calls f(key, value) for every entry, in the order of the slots (not
     // of the keys).
     template <typename F>
@@ -141,20 +102,6 @@ namespace fdem
       for (const auto &s : slots)
         if (s.stamp == stamp)
           f(s.key, s.value);
-    }
-
-    // Removes the entries for which pred(key, value) holds.
-    template <typename P>
-    void
-    erase_if(P &&pred)
-    {
-      std::vector<std::uint64_t> gone;
-      for_each([&](const std::uint64_t k, const V &v) {
-        if (pred(k, v))
-          gone.push_back(k);
-      });
-      for (const auto k : gone)
-        erase(k);
     }
 
   private:

@@ -28,8 +28,8 @@ namespace fdem
     // twice the area area2, clipped to [0, 1] (P is in the overlap of two
     // triangles, so only round-off takes it outside).
     inline void
-    barycentric(const double T[3][2],
-                const double area2,
+    barycentric(const double  T[3][2],
+                const double  area2,
                 const double *P,
                 double        b[3])
     {
@@ -41,11 +41,6 @@ namespace fdem
         }
       for (unsigned int j = 0; j < 3; ++j)
         b[j] = sum > 0 ? b[j] / sum : 1. / 3;
-    }
-    inline void
-    barycentric(const double T[3][2], const double *P, double b[3])
-    {
-      barycentric(T, cross(T[0], T[1], T[2]), P, b);
     }
 
     // Twice the signed areas of the sub-triangles of T that the points
@@ -110,7 +105,7 @@ namespace fdem
           const unsigned int j = pj[q], k = pk[q];
           const double       den = d[j] - d[k];
           const double       sc  = (bA[k] - bA[j]) / (den != 0 ? den : 1.);
-          m[q] = (den != 0) & (sc > s0) & (sc < s1) ? sc : s1;
+          m[q]                   = (den != 0) & (sc > s0) & (sc < s1) ? sc : s1;
         }
       const double lo0 = std::min(m[0], m[1]), hi0 = std::max(m[0], m[1]);
       const double lo = std::min(lo0, m[2]), t = std::max(lo0, m[2]);
@@ -145,30 +140,6 @@ namespace fdem
       return I0 + I1 > 0;
     }
 
-    // The same along the edge from A to B of the target triangle T
-    // (counter-clockwise).
-    inline bool
-    edge_integrals(const double *A,
-                   const double *B,
-                   const double  T[3][2],
-                   double       &I0,
-                   double       &I1,
-                   double        Ib[3])
-    {
-      const double area2 = cross(T[0], T[1], T[2]);
-      if (!(area2 > 0))
-        return false;
-      const double Q[2][2] = {{A[0], A[1]}, {B[0], B[1]}};
-      double       bA[3], bB[3];
-      for (unsigned int j = 0; j < 3; ++j)
-        {
-          const unsigned int k = (j + 1) % 3, l = (j + 2) % 3;
-          bA[j] = cross(Q[0], T[k], T[l]) / area2;
-          bB[j] = cross(Q[1], T[k], T[l]) / area2;
-        }
-      return edge_integrals(bA, bB, I0, I1, Ib);
-    }
-
     // The normal force of one pair of triangles: the first three points are
     // the contactor c, the last three the target t; each acts as contactor
     // with its free edges in turn. f: forces on the six points; F: their sum
@@ -190,31 +161,22 @@ namespace fdem
     // them (separating axis theorem; for two convex polygons the edge
     // normals suffice). Triangles that only touch are separated too: the
     // potential of a triangle vanishes on its boundary, so their contact
-    // force is zero. X as in pair_force(), both counter-clockwise.
-    // sub_areas of each triangle's points in the other: c_in_t[i][j] <= 0
-    // for every point i of c puts c behind edge j of t.
+    // force is zero. From the sub_areas of each triangle's points in the
+    // other (both counter-clockwise): c_in_t[i][j] <= 0 for every point i
+    // of c puts c behind edge j of t.
     inline bool
     separated(const double c_in_t[3][3], const double t_in_c[3][3])
     {
       bool out = false;
       for (unsigned int j = 0; j < 3; ++j)
         {
-          out |= (c_in_t[0][j] <= 0) & (c_in_t[1][j] <= 0) &
-                 (c_in_t[2][j] <= 0);
-          out |= (t_in_c[0][j] <= 0) & (t_in_c[1][j] <= 0) &
-                 (t_in_c[2][j] <= 0);
+          out |=
+            (c_in_t[0][j] <= 0) & (c_in_t[1][j] <= 0) & (c_in_t[2][j] <= 0);
+          out |=
+            (t_in_c[0][j] <= 0) & (t_in_c[1][j] <= 0) & (t_in_c[2][j] <= 0);
         }
       return out;
     }
-    inline bool
-    separated(const double X[6][2])
-    {
-      double c_in_t[3][3], t_in_c[3][3];
-      sub_areas(X + 3, X, c_in_t);
-      sub_areas(X, X + 3, t_in_c);
-      return separated(c_in_t, t_in_c);
-    }
-
     // The pair's force (false: none, also when the triangles are
     // separated). The barycentric coordinates of each triangle's points in
     // the other are computed once for the separation test and all edges.

@@ -151,7 +151,7 @@ namespace fdem
       unsigned int  pair = 0;
     };
     // Steps out of contact after which a pair's cycle is forgotten.
-    static constexpr unsigned long           forget_after = 100000;
+    static constexpr unsigned long forget_after = 100000;
     // The cycles, in pages that never move (a pair's record points to its
     // cycle), and per pair key its cycle's index.
     PagedVector<Cycle>    cycles;
@@ -176,8 +176,8 @@ namespace fdem
       double support_inv_m = 0, support_rate = 0;
     };
     // Buffers of add_forces(), kept so that a step allocates nothing.
-    std::vector<Pair>                               pairs;
-    std::vector<int>                                contact_pair;
+    std::vector<Pair>   pairs;
+    std::vector<int>    contact_pair;
     std::vector<char>   contact_supported; // a side is a supported body
     std::vector<double> wn, wt, brake, dash_beta;
 
