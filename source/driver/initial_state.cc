@@ -440,6 +440,7 @@ namespace fdem
     const auto          t0         = std::chrono::steady_clock::now();
     auto                last_print = t0;
     bool                printed    = false;
+    relaxation_history.clear();
     for (; k < ip.max_relaxation_steps; ++k)
       {
         if (const int sig = stop_signal())
@@ -469,8 +470,12 @@ namespace fdem
           }
         if (k % 10 == 0)
           {
-            rmax = unbalanced_force(*this, rx, ry, worst);
-            if (rmax < ip.relaxation_tolerance * wmax)
+            rmax               = unbalanced_force(*this, rx, ry, worst);
+            const bool settled = rmax < ip.relaxation_tolerance * wmax;
+            if (k % 100 == 0 || settled)
+              relaxation_history.push_back(
+                {{double(k), rmax / wmax, integrator.kinetic_energy(s)}});
+            if (settled)
               break;
           }
       }

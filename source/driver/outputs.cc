@@ -253,6 +253,37 @@ namespace fdem
 
     // joints.csv: the contributors' joint values (slip and stresses of
     // each joint), once there are any.
+    // relaxation.csv: how the dynamic relaxation of the initial state
+    // converged (the unbalanced-force history a slope engineer checks
+    // before trusting the initial stresses). Written once, when a new run
+    // opens its outputs; a restart leaves it as it is.
+    class RelaxationOutput : public OutputAt<OutputWriter::When::series>
+    {
+    public:
+      void
+      open(const Simulation::Impl &m,
+           const std::string      &dir,
+           const bool              resumed) override
+      {
+        opened = true;
+        if (resumed || m.relaxation_history.empty())
+          return;
+        std::string text = "step,unbalanced force ratio,kinetic energy\n";
+        char        row[96];
+        for (const auto &r : m.relaxation_history)
+          {
+            std::snprintf(
+              row, sizeof(row), "%.0f,%.6e,%.6e\n", r[0], r[1], r[2]);
+            text += row;
+          }
+        write_whole_file(dir + "/relaxation.csv", text);
+      }
+      void
+      write(Simulation::Impl &, bool) override
+      {
+      }
+    };
+
     class JointSeriesOutput : public OutputAt<OutputWriter::When::series>
     {
     public:
@@ -441,6 +472,7 @@ namespace fdem
     if (!m.probe_nodes.empty())
       writers.push_back(std::make_unique<ProbeOutput>());
     writers.push_back(std::make_unique<JointSeriesOutput>());
+    writers.push_back(std::make_unique<RelaxationOutput>());
   }
 
   void

@@ -24,6 +24,7 @@
 
 #include "run_control.h"
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -97,6 +98,10 @@ namespace fdem
     unsigned long           last_check_step = 0;
     std::vector<double>     x_start, y_start;
     bool                    initialized = false;
+    // The dynamic relaxation's convergence, every 100th step: step,
+    // largest unbalanced force over the largest nodal weight, kinetic
+    // energy on the fictitious masses (relaxation.csv).
+    std::vector<std::array<double, 3>> relaxation_history;
     // The Simulation that owns this, whose check_health() the per-step
     // finiteness guard calls.
     Simulation *owner = nullptr;

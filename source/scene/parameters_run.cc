@@ -86,7 +86,8 @@ namespace fdem
                       "false",
                       Bool(),
                       "Then settle all bodies by damped dynamic relaxation "
-                      "(local non-viscous damping) before time zero.");
+                      "(local non-viscous damping) before time zero; its "
+                      "unbalanced-force history goes to relaxation.csv.");
     prm.declare_entry(
       "Relaxation method",
       "kinetic",
@@ -105,7 +106,7 @@ namespace fdem
       "below the median node's gets the mass that brings it there (at "
       "most 8 times its own), and the relaxation takes the stable step of "
       "those masses. The static state does not depend on the masses; the "
-      "planar slide, whose toe's tip is meshed finer, settles in 148,000 "
+      "planar slide, whose toe's tip is meshed finer, settles in 99,000 "
       "steps instead of 340,000 (doc/performance.md).");
     prm.declare_entry("Relaxation damping",
                       "0.3",
