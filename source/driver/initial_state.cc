@@ -410,6 +410,52 @@ namespace fdem
     return std::isfinite(scaled) ? std::max(dt, scaled) : dt;
   }
 
+  // The relaxation's second stage: once the unbalanced force is below
+  // 1e-2 of the largest weight, every node gets the mass that gives it the
+  // median node's own step 2 sqrt(m / D) (D = 2 K_ii + k_i, as for the
+  // run's mass scaling; from the masses the relaxation started from), at
+  // most 8 times that mass: the far field's large nodes become lighter
+  // too, and its slow settling modes faster. Not from the start: a slope
+  // made lighter than the block on it settled before the block did, the
+  // block landed on it and stuck 8.5 mm up-dip of where it started, with
+  // a joint shear stress of 51 kPa against 43 (doc/performance.md, issue
+  // 18, eighth round). By 1e-2 the surfaces have closed and the held
+  // contacts keep them; the state is then that of the first stage's
+  // masses throughout (planar slide: block and slope displacements and
+  // stresses within 0.1 % of their largest at the 99th percentile;
+  // switched at 1e-1 the block's stresses differed by up to 19 %).
+  // Returns the step of the new masses (the safety factor times their
+  // stable step, contacts as they are now).
+  double
+  Simulation::Impl::lighten_masses_for_relaxation(
+    const std::vector<double> &start_mass)
+  {
+    s.mass = start_mass;
+    for (std::size_t i = 0; i < s.mass.size(); ++i)
+      s.inv_mass[i] = s.mass[i] > 0 ? 1 / s.mass[i] : 0.;
+    auto                D = integrator.diagonal_stiffness(s, 16);
+    const auto          k = stiffness_bounds();
+    std::vector<double> t2;
+    t2.reserve(D.size());
+    for (std::size_t i = 0; i < D.size(); ++i)
+      {
+        D[i] = 2 * D[i] + k[i];
+        if (D[i] > 0 && s.mass[i] > 0)
+          t2.push_back(4 * s.mass[i] / D[i]);
+      }
+    if (t2.empty())
+      return 0;
+    std::nth_element(t2.begin(), t2.begin() + t2.size() / 2, t2.end());
+    const double target = t2[t2.size() / 2];
+    for (std::size_t i = 0; i < D.size(); ++i)
+      if (D[i] > 0 && s.mass[i] > 0)
+        {
+          s.mass[i]     = std::min(0.25 * D[i] * target, 8 * s.mass[i]);
+          s.inv_mass[i] = 1 / s.mass[i];
+        }
+    return prm.time.safety_factor * stable_step();
+  }
+
   void
   Simulation::Impl::relax()
   {
@@ -430,9 +476,11 @@ namespace fdem
     // The static state does not depend on the masses: the relaxation runs
     // on fictitious ones (the physical ones are restored after it), and
     // its step with them.
-    const auto   mass = s.mass, inv_mass = s.inv_mass;
-    const double dt_relax =
-      ip.mass_scaling ? scale_masses_for_relaxation() : dt;
+    const auto mass = s.mass, inv_mass = s.inv_mass;
+    double     dt_relax = ip.mass_scaling ? scale_masses_for_relaxation() : dt;
+    // The second stage's level (lighten_masses_for_relaxation()).
+    const double        far_field_stage = 1e-2;
+    unsigned long       stage_two       = 0;
     std::vector<double> rx, ry;
     double              rmax       = 0;
     unsigned int        worst      = 0;
@@ -473,18 +521,50 @@ namespace fdem
             rmax               = unbalanced_force(*this, rx, ry, worst);
             const bool settled = rmax < ip.relaxation_tolerance * wmax;
             if (k % 100 == 0 || settled)
-              relaxation_history.push_back(
-                {{double(k), rmax / wmax, integrator.kinetic_energy(s)}});
+              relaxation_history.push_back({{double(k),
+                                             rmax / wmax,
+                                             integrator.kinetic_energy(s),
+                                             stage_two > 0 ? 2. : 1.}});
             if (settled)
               break;
+            if (ip.mass_scaling && stage_two == 0 &&
+                rmax < far_field_stage * wmax)
+              {
+                const auto   stage_one = s.mass, stage_one_inv = s.inv_mass;
+                const double lighter = lighten_masses_for_relaxation(mass);
+                std::fill(s.vx.begin(), s.vx.end(), 0.);
+                std::fill(s.vy.begin(), s.vy.end(), 0.);
+                if (std::isfinite(lighter) && lighter > 0)
+                  {
+                    dt_relax  = lighter;
+                    stage_two = k;
+                  }
+                else
+                  {
+                    s.mass     = stage_one;
+                    s.inv_mass = stage_one_inv;
+                    stage_two  = k > 0 ? k : 1;
+                  }
+              }
           }
       }
     if (printed)
-      std::fprintf(stderr,
-                   "\nrelaxation: %lu steps of %.3g s (%s masses)\n",
-                   k,
-                   dt_relax,
-                   ip.mass_scaling ? "fictitious" : "physical");
+      {
+        if (ip.mass_scaling && stage_two > 0)
+          std::fprintf(stderr,
+                       "\nrelaxation: %lu steps on fictitious masses, the "
+                       "far field lighter from step %lu on (steps of %.3g "
+                       "s)\n",
+                       k,
+                       stage_two,
+                       dt_relax);
+        else
+          std::fprintf(stderr,
+                       "\nrelaxation: %lu steps of %.3g s (%s masses)\n",
+                       k,
+                       dt_relax,
+                       ip.mass_scaling ? "fictitious" : "physical");
+      }
     if (k == ip.max_relaxation_steps)
       warn_unsettled(*this, rmax / wmax, worst);
     s.mass                     = mass;

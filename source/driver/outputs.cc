@@ -251,8 +251,6 @@ namespace fdem
       CsvFile file;
     };
 
-    // joints.csv: the contributors' joint values (slip and stresses of
-    // each joint), once there are any.
     // relaxation.csv: how the dynamic relaxation of the initial state
     // converged (the unbalanced-force history a slope engineer checks
     // before trusting the initial stresses). Written once, when a new run
@@ -268,12 +266,17 @@ namespace fdem
         opened = true;
         if (resumed || m.relaxation_history.empty())
           return;
-        std::string text = "step,unbalanced force ratio,kinetic energy\n";
+        std::string text = "step,unbalanced force ratio,kinetic energy,stage\n";
         char        row[96];
         for (const auto &r : m.relaxation_history)
           {
-            std::snprintf(
-              row, sizeof(row), "%.0f,%.6e,%.6e\n", r[0], r[1], r[2]);
+            std::snprintf(row,
+                          sizeof(row),
+                          "%.0f,%.6e,%.6e,%.0f\n",
+                          r[0],
+                          r[1],
+                          r[2],
+                          r[3]);
             text += row;
           }
         write_whole_file(dir + "/relaxation.csv", text);
@@ -284,6 +287,8 @@ namespace fdem
       }
     };
 
+    // joints.csv: the contributors' joint values (slip and stresses of
+    // each joint), once there are any.
     class JointSeriesOutput : public OutputAt<OutputWriter::When::series>
     {
     public:

@@ -100,8 +100,9 @@ namespace fdem
     bool                    initialized = false;
     // The dynamic relaxation's convergence, every 100th step: step,
     // largest unbalanced force over the largest nodal weight, kinetic
-    // energy on the fictitious masses (relaxation.csv).
-    std::vector<std::array<double, 3>> relaxation_history;
+    // energy on the fictitious masses, stage (1, 2: the far field lighter;
+    // relaxation.csv).
+    std::vector<std::array<double, 4>> relaxation_history;
     // The Simulation that owns this, whose check_health() the per-step
     // finiteness guard calls.
     Simulation *owner = nullptr;
@@ -175,6 +176,11 @@ namespace fdem
     // Fictitious masses for the relaxation; returns its step.
     double
     scale_masses_for_relaxation();
+    // The relaxation's second stage: the masses that give every node the
+    // median's own step, from the masses it started from; returns their
+    // step.
+    double
+    lighten_masses_for_relaxation(const std::vector<double> &start_mass);
     // Selective mass scaling of the run to the stable step target.
     void
     scale_masses_to_step(double target);

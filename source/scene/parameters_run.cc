@@ -96,7 +96,7 @@ namespace fdem
       "of the total kinetic energy) with local damping of coefficient "
       "'Relaxation damping' beside it; local: local non-viscous damping "
       "alone (use 'Relaxation damping' = 0.8 then). On the planar slide "
-      "kinetic settles to 1e-5 in about 90,000 steps, local took more than "
+      "kinetic settles to 1e-5 in about 53,000 steps, local took more than "
       "800,000 (doc/performance.md).");
     prm.declare_entry(
       "Relaxation mass scaling",
@@ -104,10 +104,12 @@ namespace fdem
       Bool(),
       "Relax on fictitious masses: each node whose own stable step is "
       "below the median node's gets the mass that brings it there (at "
-      "most 8 times its own), and the relaxation takes the stable step of "
-      "those masses. The static state does not depend on the masses; the "
-      "planar slide, whose toe's tip is meshed finer, settles in 99,000 "
-      "steps instead of 340,000 (doc/performance.md).");
+      "most 8 times its own); once the unbalanced force is below 1e-2 of "
+      "the largest weight every node gets the median's step (the far "
+      "field lighter too). The relaxation takes the stable step of those "
+      "masses. The static state does not depend on the masses; the planar "
+      "slide, whose toe's tip is meshed finer, settles in 53,000 steps "
+      "instead of 340,000 (doc/performance.md).");
     prm.declare_entry("Relaxation damping",
                       "0.3",
                       Double(0, 0.99),

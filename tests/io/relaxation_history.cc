@@ -6,7 +6,9 @@
 // 100th step; the last row is the step where the relaxation stopped,
 // below the tolerance, and every row before it above; the kinetic energy
 // is finite and not negative; the ratio falls by the five decades asked.
-// A run with the relaxation off writes no such file.
+// The stage column is 1 until the ratio is below 1e-2, then 2 (the far
+// field's masses lighter) to the end. A run with the relaxation off writes
+// no such file.
 #include <fdem/driver/simulation.h>
 
 #include "../tests.h"
@@ -53,13 +55,13 @@ main(int argc, char **argv)
   std::string   header, line;
   std::getline(in, header);
   log.line("header: " + header);
-  std::vector<std::array<double, 3>> rows;
+  std::vector<std::array<double, 4>> rows;
   while (std::getline(in, line))
     {
-      std::array<double, 3> r{};
+      std::array<double, 4> r{};
       char                  comma;
       std::istringstream    s(line);
-      s >> r[0] >> comma >> r[1] >> comma >> r[2];
+      s >> r[0] >> comma >> r[1] >> comma >> r[2] >> comma >> r[3];
       rows.push_back(r);
     }
   log.check_true("rows written", rows.size() > 2);
@@ -70,7 +72,7 @@ main(int argc, char **argv)
                      rows[0][1],
                      1,
                      1e-3);
-  bool spaced = true, above = true, energy = true;
+  bool spaced = true, above = true, energy = true, stages = true;
   for (std::size_t k = 0; k < rows.size(); ++k)
     {
       if (k + 1 < rows.size())
@@ -79,6 +81,13 @@ main(int argc, char **argv)
           above  = above && rows[k][1] >= 1e-5;
         }
       energy = energy && std::isfinite(rows[k][2]) && rows[k][2] >= 0;
+      // Stages 1 then 2. Stage 2 starts at the first check below 1e-2
+      // (every 10th step), after that step's row: a row of stage 1 below
+      // 1e-2 is the last of stage 1.
+      const bool last_of_one = k + 1 == rows.size() || rows[k + 1][3] == 2;
+      stages                 = stages && (rows[k][3] == 1 || rows[k][3] == 2) &&
+               (k == 0 || rows[k][3] >= rows[k - 1][3]) &&
+               (rows[k][3] == 2 || rows[k][1] >= 1e-2 || last_of_one);
     }
   const auto &last = rows.back();
   log.check_true("rows every 100 steps", spaced);
@@ -90,6 +99,8 @@ main(int argc, char **argv)
                   last[1],
                   1e-5);
   log.check_true("kinetic energy finite and not negative", energy);
+  log.check_true("stage 1 above 1e-2 of the weight, 2 after it", stages);
+  log.check_true("the last row in stage 2", rows.back()[3] == 2);
   {
     fdem::Simulation sim(fdem::Parameters::from_string(scene(false), "."));
     sim.run();
