@@ -233,6 +233,19 @@ namespace fdem
       dt = prm.time.safety_factor * dt_stable;
   }
 
+  // Node i's stiffness for its own step, 2 K_ii + k_i: K_ii from
+  // diagonal_stiffness (2 K_ii about its row sum), k_i the contributors'
+  // bounds for contacts that may form. Its own step is 2 sqrt(m_i / that).
+  std::vector<double>
+  Simulation::Impl::nodal_stiffness()
+  {
+    auto       D = integrator.diagonal_stiffness(s, 16);
+    const auto k = stiffness_bounds();
+    for (std::size_t i = 0; i < D.size(); ++i)
+      D[i] = 2 * D[i] + k[i];
+    return D;
+  }
+
   // Selective mass scaling of the run ('Time/Mass scaling step' T). Node
   // i's own frequency is about omega_i^2 = (2 K_ii + k_i) / m_i: K_ii from
   // diagonal_stiffness (2 K_ii about its row sum), k_i the contributors'
@@ -247,10 +260,7 @@ namespace fdem
   void
   Simulation::Impl::scale_masses_to_step(const double target)
   {
-    auto       D = integrator.diagonal_stiffness(s, 16);
-    const auto k = stiffness_bounds();
-    for (std::size_t i = 0; i < D.size(); ++i)
-      D[i] = 2 * D[i] + k[i];
+    const auto   D        = nodal_stiffness();
     const auto   physical = s.mass;
     double       nodal    = target;
     double       reached  = dt_stable;
@@ -433,16 +443,12 @@ namespace fdem
     s.mass = start_mass;
     for (std::size_t i = 0; i < s.mass.size(); ++i)
       s.inv_mass[i] = s.mass[i] > 0 ? 1 / s.mass[i] : 0.;
-    auto                D = integrator.diagonal_stiffness(s, 16);
-    const auto          k = stiffness_bounds();
+    const auto          D = nodal_stiffness();
     std::vector<double> t2;
     t2.reserve(D.size());
     for (std::size_t i = 0; i < D.size(); ++i)
-      {
-        D[i] = 2 * D[i] + k[i];
-        if (D[i] > 0 && s.mass[i] > 0)
-          t2.push_back(4 * s.mass[i] / D[i]);
-      }
+      if (D[i] > 0 && s.mass[i] > 0)
+        t2.push_back(4 * s.mass[i] / D[i]);
     if (t2.empty())
       return 0;
     std::nth_element(t2.begin(), t2.begin() + t2.size() / 2, t2.end());

@@ -181,6 +181,9 @@ namespace fdem
     // step.
     double
     lighten_masses_for_relaxation(const std::vector<double> &start_mass);
+    // Per node 2 K_ii + k_i, the stiffness of its own step.
+    std::vector<double>
+    nodal_stiffness();
     // Selective mass scaling of the run to the stable step target.
     void
     scale_masses_to_step(double target);
