@@ -484,9 +484,11 @@ namespace fdem
     // its step with them.
     const auto mass = s.mass, inv_mass = s.inv_mass;
     double     dt_relax = ip.mass_scaling ? scale_masses_for_relaxation() : dt;
-    // The second stage's level (lighten_masses_for_relaxation()).
+    // The second stage's level (lighten_masses_for_relaxation()), whether
+    // it was tried, whether its masses are on and from which step.
     const double        far_field_stage = 1e-2;
-    unsigned long       stage_two       = 0;
+    bool                tried = false, lighter = false;
+    unsigned long       lighter_from = 0;
     std::vector<double> rx, ry;
     double              rmax       = 0;
     unsigned int        worst      = 0;
@@ -530,39 +532,39 @@ namespace fdem
               relaxation_history.push_back({{double(k),
                                              rmax / wmax,
                                              integrator.kinetic_energy(s),
-                                             stage_two > 0 ? 2. : 1.}});
+                                             lighter ? 2. : 1.}});
             if (settled)
               break;
-            if (ip.mass_scaling && stage_two == 0 &&
-                rmax < far_field_stage * wmax)
+            if (ip.mass_scaling && !tried && rmax < far_field_stage * wmax)
               {
+                tried                  = true;
                 const auto   stage_one = s.mass, stage_one_inv = s.inv_mass;
-                const double lighter = lighten_masses_for_relaxation(mass);
+                const double step_two = lighten_masses_for_relaxation(mass);
                 std::fill(s.vx.begin(), s.vx.end(), 0.);
                 std::fill(s.vy.begin(), s.vy.end(), 0.);
-                if (std::isfinite(lighter) && lighter > 0)
+                if (std::isfinite(step_two) && step_two > 0)
                   {
-                    dt_relax  = lighter;
-                    stage_two = k;
+                    dt_relax     = step_two;
+                    lighter      = true;
+                    lighter_from = k;
                   }
                 else
                   {
                     s.mass     = stage_one;
                     s.inv_mass = stage_one_inv;
-                    stage_two  = k > 0 ? k : 1;
                   }
               }
           }
       }
     if (printed)
       {
-        if (ip.mass_scaling && stage_two > 0)
+        if (lighter)
           std::fprintf(stderr,
                        "\nrelaxation: %lu steps on fictitious masses, the "
                        "far field lighter from step %lu on (steps of %.3g "
                        "s)\n",
                        k,
-                       stage_two,
+                       lighter_from,
                        dt_relax);
         else
           std::fprintf(stderr,
