@@ -19,6 +19,25 @@ namespace fdem
 {
   namespace
   {
+    // The median over the nodes with m_i > 0 and D_i > 0 of c m_i / D_i
+    // (the square of a node's own step for c = 4 and D_i = 2 K_ii + k_i);
+    // 0 if there is none.
+    double
+    median_ratio(const std::vector<double> &m,
+                 const std::vector<double> &D,
+                 const double               c)
+    {
+      std::vector<double> r;
+      r.reserve(D.size());
+      for (std::size_t i = 0; i < D.size(); ++i)
+        if (D[i] > 0 && m[i] > 0)
+          r.push_back(c * m[i] / D[i]);
+      if (r.empty())
+        return 0;
+      std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+      return r[r.size() / 2];
+    }
+
     // The nodes of the absorbing boundaries with static reactions that no
     // other constraint holds, held along their normal while the initial
     // state settles (a corner node of two boundaries gets both normals: it
@@ -397,19 +416,13 @@ namespace fdem
   double
   Simulation::Impl::scale_masses_for_relaxation()
   {
-    const auto          D = integrator.diagonal_stiffness(s, 16);
-    std::vector<double> t2;
-    t2.reserve(D.size());
-    for (std::size_t i = 0; i < D.size(); ++i)
-      if (D[i] > 0 && s.mass[i] > 0)
-        t2.push_back(2 * s.mass[i] / D[i]);
-    if (t2.empty())
-      return dt;
+    const auto D = integrator.diagonal_stiffness(s, 16);
     // (Uncapped, the 10 % and 25 % quantiles settled the planar slide in
     // 150,000 and 140,000 steps, the median in 137,000; the 90 % one had not
     // in 250,000: heavier far-field nodes slow its lowest modes.)
-    std::nth_element(t2.begin(), t2.begin() + t2.size() / 2, t2.end());
-    const double target = t2[t2.size() / 2];
+    const double target = median_ratio(s.mass, D, 2);
+    if (target == 0)
+      return dt;
     for (std::size_t i = 0; i < D.size(); ++i)
       if (D[i] > 0 && 2 * s.mass[i] / D[i] < target)
         {
@@ -438,21 +451,15 @@ namespace fdem
   // stable step, contacts as they are now).
   double
   Simulation::Impl::lighten_masses_for_relaxation(
-    const std::vector<double> &start_mass)
+    const std::vector<double> &start_mass,
+    const std::vector<double> &start_inv_mass)
   {
-    s.mass = start_mass;
-    for (std::size_t i = 0; i < s.mass.size(); ++i)
-      s.inv_mass[i] = s.mass[i] > 0 ? 1 / s.mass[i] : 0.;
-    const auto          D = nodal_stiffness();
-    std::vector<double> t2;
-    t2.reserve(D.size());
-    for (std::size_t i = 0; i < D.size(); ++i)
-      if (D[i] > 0 && s.mass[i] > 0)
-        t2.push_back(4 * s.mass[i] / D[i]);
-    if (t2.empty())
+    s.mass              = start_mass;
+    s.inv_mass          = start_inv_mass;
+    const auto   D      = nodal_stiffness();
+    const double target = median_ratio(s.mass, D, 4);
+    if (target == 0)
       return 0;
-    std::nth_element(t2.begin(), t2.begin() + t2.size() / 2, t2.end());
-    const double target = t2[t2.size() / 2];
     for (std::size_t i = 0; i < D.size(); ++i)
       if (D[i] > 0 && s.mass[i] > 0)
         {
@@ -539,7 +546,8 @@ namespace fdem
               {
                 tried                  = true;
                 const auto   stage_one = s.mass, stage_one_inv = s.inv_mass;
-                const double step_two = lighten_masses_for_relaxation(mass);
+                const double step_two =
+                  lighten_masses_for_relaxation(mass, inv_mass);
                 std::fill(s.vx.begin(), s.vx.end(), 0.);
                 std::fill(s.vy.begin(), s.vy.end(), 0.);
                 if (std::isfinite(step_two) && step_two > 0)

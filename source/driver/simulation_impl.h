@@ -180,7 +180,8 @@ namespace fdem
     // median's own step, from the masses it started from; returns their
     // step.
     double
-    lighten_masses_for_relaxation(const std::vector<double> &start_mass);
+    lighten_masses_for_relaxation(const std::vector<double> &start_mass,
+                                  const std::vector<double> &start_inv_mass);
     // Per node 2 K_ii + k_i, the stiffness of its own step.
     std::vector<double>
     nodal_stiffness();
