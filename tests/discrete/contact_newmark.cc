@@ -210,7 +210,13 @@ namespace
   {
     const std::string csv = "base_velocity.csv";
     const BaseMotion  m   = motion(c, csv);
-    fdem::Simulation  sim(fdem::Parameters::from_string(scene(c, m, csv), "."));
+    // For development: FDEM_EXTRA is appended to the scene ('|' for a new
+    // line), e.g. "subsection Time|set Safety factor = 0.25|end".
+    std::string prm = scene(c, m, csv);
+    if (const char *extra = std::getenv("FDEM_EXTRA"))
+      for (const char *p = extra; *p; ++p)
+        prm += *p == '|' ? '\n' : *p;
+    fdem::Simulation sim(fdem::Parameters::from_string(prm, "."));
     sim.initialize();
     const unsigned int blk  = sim.body_index("block");
     const unsigned int base = c.released ? blk : sim.body_index("base");
@@ -233,7 +239,29 @@ namespace
     const double mu = std::tan(c.phi_deg * M_PI / 180);
     const double ref =
       rigid_slip(m, g * std::sin(th), g * std::cos(th), mu, m.duration + 0.5);
-    sim.advance(std::lround(m.duration / dt));
+    // For development: FDEM_HIST=file writes the slip every 2 ms of the
+    // pulse (time, slip; and the rigid block's, for comparison).
+    const long n_pulse = std::lround(m.duration / dt);
+    if (const char *hist = std::getenv("FDEM_HIST"))
+      {
+        std::FILE *f = std::fopen(hist, "w");
+        std::fprintf(f, "t, slip, rigid_block_slip\n");
+        const long every = std::max(1L, std::lround(0.002 / dt));
+        for (long i = 0; i < n_pulse; i += every)
+          {
+            sim.advance(std::min(every, n_pulse - i));
+            const double t = sim.state().time;
+            std::fprintf(
+              f,
+              "%.6f, %.9g, %.9g\n",
+              t,
+              com_x(sim, blk) - com_x(sim, base) - d0,
+              rigid_slip(m, g * std::sin(th), g * std::cos(th), mu, t));
+          }
+        std::fclose(f);
+      }
+    else
+      sim.advance(n_pulse);
     double slip = com_x(sim, blk) - com_x(sim, base) - d0;
     // After the pulse the rigid block comes to rest on the base within
     // half a second; creep is the slip in the 2 s after that.
