@@ -46,21 +46,26 @@ namespace
   // Rigid block on a rigid base with Coulomb friction mu, along the base
   // (x), gravity g_t along it and g_n against it: relative velocity w of
   // block to base. Sliding: dv/dt = g_t - mu g_n sign(w); stuck while
-  // |a_base - g_t| <= mu g_n. Integrated with a small step; returns the
-  // relative displacement at time t_end.
-  double
-  rigid_slip(const BaseMotion &m,
-             const double      g_t,
-             const double      g_n,
-             const double      mu,
-             const double      t_end)
+  // |a_base - g_t| <= mu g_n. Integrated with a small step, once; returns
+  // the relative displacement at each of the times `at` (ascending).
+  std::vector<double>
+  rigid_slip(const BaseMotion          &m,
+             const double               g_t,
+             const double               g_n,
+             const double               mu,
+             const std::vector<double> &at)
   {
-    const double h  = 2e-6;
-    double       vb = m.v(0), vblk = vb, u = 0;
-    bool         stuck = true;
-    double       dir   = 0; // sign of the sliding velocity w
-    for (double t = 0; t < t_end; t += h)
+    const double        h  = 2e-6;
+    double              vb = m.v(0), vblk = vb, u = 0;
+    bool                stuck = true;
+    double              dir   = 0; // sign of the sliding velocity w
+    std::vector<double> out;
+    const double        t_end = at.empty() ? 0 : at.back();
+    double              t     = 0;
+    for (; t < t_end; t += h)
       {
+        while (out.size() < at.size() && !(t < at[out.size()]))
+          out.push_back(u);
         const double vb1 = m.v(t + h);
         const double ab  = (vb1 - vb) / h;
         if (stuck && std::abs(ab - g_t) > mu * g_n)
@@ -84,7 +89,19 @@ namespace
         u += h * (vblk - vb1);
         vb = vb1;
       }
-    return u;
+    out.resize(at.size(), u);
+    return out;
+  }
+
+  // The same at the one time t_end.
+  double
+  rigid_slip(const BaseMotion &m,
+             const double      g_t,
+             const double      g_n,
+             const double      mu,
+             const double      t_end)
+  {
+    return rigid_slip(m, g_t, g_n, mu, std::vector<double>{t_end})[0];
   }
 
   BaseMotion
@@ -244,20 +261,20 @@ namespace
     const long n_pulse = std::lround(m.duration / dt);
     if (const char *hist = std::getenv("FDEM_HIST"))
       {
-        std::FILE *f = std::fopen(hist, "w");
-        std::fprintf(f, "t, slip, rigid_block_slip\n");
-        const long every = std::max(1L, std::lround(0.002 / dt));
+        std::vector<double> t, u;
+        const long          every = std::max(1L, std::lround(0.002 / dt));
         for (long i = 0; i < n_pulse; i += every)
           {
             sim.advance(std::min(every, n_pulse - i));
-            const double t = sim.state().time;
-            std::fprintf(
-              f,
-              "%.6f, %.9g, %.9g\n",
-              t,
-              com_x(sim, blk) - com_x(sim, base) - d0,
-              rigid_slip(m, g * std::sin(th), g * std::cos(th), mu, t));
+            t.push_back(sim.state().time);
+            u.push_back(com_x(sim, blk) - com_x(sim, base) - d0);
           }
+        const auto rigid =
+          rigid_slip(m, g * std::sin(th), g * std::cos(th), mu, t);
+        std::FILE *f = std::fopen(hist, "w");
+        std::fprintf(f, "t, slip, rigid_block_slip\n");
+        for (std::size_t i = 0; i < t.size(); ++i)
+          std::fprintf(f, "%.6f, %.9g, %.9g\n", t[i], u[i], rigid[i]);
         std::fclose(f);
       }
     else
