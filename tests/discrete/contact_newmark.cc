@@ -12,10 +12,13 @@
 #include "../tests.h"
 #include "contact_scenes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace
@@ -117,8 +120,12 @@ namespace
       }
     if (c.frequency > 0)
       {
-        const double w = 2 * M_PI * c.frequency, A = c.peak;
-        const double T = c.cycles / c.frequency;
+        // For development: FDEM_MIRROR=1 turns the motion round (the slip
+        // and its reference change sign; a difference is the mesh's bias).
+        const char  *mirror = std::getenv("FDEM_MIRROR");
+        const double w      = 2 * M_PI * c.frequency,
+                     A      = (mirror && std::atoi(mirror) ? -1 : 1) * c.peak;
+        const double T      = c.cycles / c.frequency;
         // After the pulse the base goes on at its last velocity (zero after
         // whole cycles).
         const double v_end = A / w * (1 - std::cos(w * T));
@@ -315,12 +322,35 @@ main(int argc, char **argv)
   fdem::Session  session(argc, argv);
   fdem_test::Log log;
   // Block 2 m x 1 m (8 x 4 cells) on a base slab 12 m x 0.5 m (24 x 2).
-  fdem_test::write_text(
-    "newmark.geo",
-    fdem_test::block_geo("block", 1, 5, 0.5, 2, 1, 8, 4) +
-      fdem_test::block_geo("base", 2, 0, 0, 12, 0.5, 24, 2));
-  fdem_test::write_text("released.geo",
-                        fdem_test::block_geo("block", 1, 5, 0.5, 2, 1, 8, 4));
+  // For development (tools/sliding_ensemble.py): FDEM_REFINE=k makes the
+  // cells k times smaller, FDEM_MESH the triangles' arrangement (Gmsh's
+  // Left, the default; Right, Alternate; or free, an unstructured mesh of
+  // the same size).
+  const char        *refine = std::getenv("FDEM_REFINE");
+  const char        *mesh   = std::getenv("FDEM_MESH");
+  const unsigned int k      = refine ? std::max(1, std::atoi(refine)) : 1;
+  auto               geo    = [&](const bool with_base) {
+    std::string g =
+      fdem_test::block_geo("block", 1, 5, 0.5, 2, 1, 8 * k, 4 * k);
+    if (with_base)
+      g += fdem_test::block_geo("base", 2, 0, 0, 12, 0.5, 24 * k, 2 * k);
+    if (!mesh || std::string(mesh) == "Left")
+      return g;
+    std::string out, line;
+    for (std::istringstream in(g); std::getline(in, line);)
+      {
+        if (line.rfind("Transfinite", 0) == 0 && std::string(mesh) == "free")
+          continue;
+        if (line.rfind("Transfinite Surface", 0) == 0)
+          line.insert(line.find(';'), std::string(" ") + mesh);
+        out += line + "\n";
+      }
+    if (std::string(mesh) == "free")
+      out += "Mesh.MeshSizeMax = " + std::to_string(0.25 / k) + ";\n";
+    return out;
+  };
+  fdem_test::write_text("newmark.geo", geo(true));
+  fdem_test::write_text("released.geo", geo(false));
   std::vector<Case> cases;
   auto              add = [&](const std::string &n,
                  double             th,
