@@ -120,8 +120,9 @@ namespace
       }
     if (c.frequency > 0)
       {
-        // For development: FDEM_MIRROR=1 turns the motion round (the slip
-        // and its reference change sign; a difference is the mesh's bias).
+        // For development: FDEM_MIRROR=1 turns the sine pulses round (the
+        // El Centro stretch is not turned); the slip and its reference
+        // change sign, and a difference in size is the mesh's bias.
         const char  *mirror = std::getenv("FDEM_MIRROR");
         const double w      = 2 * M_PI * c.frequency,
                      A      = (mirror && std::atoi(mirror) ? -1 : 1) * c.peak;
