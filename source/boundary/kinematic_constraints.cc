@@ -238,6 +238,15 @@ namespace fdem
   }
 
   void
+  KinematicConstraints::nodes(std::vector<unsigned int> &list) const
+  {
+    for (const auto &e : entries_)
+      list.push_back(e.node);
+    for (const auto &g : ties)
+      list.insert(list.end(), g.begin(), g.end());
+  }
+
+  void
   KinematicConstraints::save_velocities(const NodalState &s)
   {
     vx_before.resize(entries_.size());

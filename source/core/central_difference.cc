@@ -40,13 +40,33 @@ namespace fdem
   void
   CentralDifference::compute_forces(NodalState &s, const double dt)
   {
-    parallel::for_range(s.n_nodes(),
-                        [&](const std::size_t i0, const std::size_t i1) {
-                          std::fill(s.fx.begin() + i0, s.fx.begin() + i1, 0.);
-                          std::fill(s.fy.begin() + i0, s.fy.begin() + i1, 0.);
-                        });
+    // The first constant load (gravity's weights) starts the sum in the
+    // pass that would zero it; the others add theirs in the list's order.
+    const std::vector<double> *lx = nullptr, *ly = nullptr;
+    const ForceContributor    *first_load = nullptr;
+    for (const auto *c : contributors)
+      if (c->constant_load(lx, ly))
+        {
+          if (lx->size() == s.n_nodes() && ly->size() == s.n_nodes())
+            first_load = c;
+          break;
+        }
+    parallel::for_range(
+      s.n_nodes(), [&](const std::size_t i0, const std::size_t i1) {
+        if (first_load != nullptr)
+          {
+            std::copy(lx->begin() + i0, lx->begin() + i1, s.fx.begin() + i0);
+            std::copy(ly->begin() + i0, ly->begin() + i1, s.fy.begin() + i0);
+          }
+        else
+          {
+            std::fill(s.fx.begin() + i0, s.fx.begin() + i1, 0.);
+            std::fill(s.fy.begin() + i0, s.fy.begin() + i1, 0.);
+          }
+      });
     for (auto *c : contributors)
-      c->add_forces(s, dt);
+      if (c != first_load)
+        c->add_forces(s, dt);
   }
 
   // Long on purpose: the hot loop kept in one piece for the compiler.
@@ -63,6 +83,12 @@ namespace fdem
       }
     else
       have_old = false;
+    // (The positions change only in the drift below.)
+    if (keep)
+      {
+        x_old = s.x;
+        y_old = s.y;
+      }
     if (constraints)
       constraints->save_velocities(s);
     const std::size_t nd = nodal_damping ? damped.size() : 0;
@@ -77,6 +103,10 @@ namespace fdem
 
     double       *vx = s.vx.data(), *vy = s.vy.data();
     const double *fx = s.fx.data(), *fy = s.fy.data(), *im = s.inv_mass.data();
+    // Without local or kinetic damping (the run, not the relaxation) the
+    // positions advance in the pass of the velocities.
+    const bool fused        = local_damping == 0 && !kinetic_damping;
+    bool       fused_finite = true;
     if (local_damping > 0)
       {
         // Local damping opposes each node's own unbalanced force; for tied
@@ -107,7 +137,7 @@ namespace fdem
             }
         });
       }
-    else
+    else if (!fused)
       parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
         for (std::size_t i = i0; i < i1; ++i)
           {
@@ -115,6 +145,71 @@ namespace fdem
             vy[i] += dt * fy[i] * im[i];
           }
       });
+    else
+      {
+        // One pass for the velocities and the positions of every node, as
+        // the roofline probe does; the nodes that the damping or the
+        // constraints change after the update (`special`) are put back
+        // where they were and drift after them, below. The same
+        // operations on the same values as the two passes.
+        // (Each once: a mark per node instead of a sort, every step, as
+        // the constraints may change between steps.)
+        special_all.clear();
+        for (const auto &d : damped)
+          special_all.push_back(d.node);
+        if (constraints)
+          constraints->nodes(special_all);
+        special_mark.resize(n, 0);
+        special.clear();
+        for (const unsigned int i : special_all)
+          if (!special_mark[i])
+            {
+              special_mark[i] = 1;
+              special.push_back(i);
+            }
+        for (const unsigned int i : special)
+          special_mark[i] = 0;
+        special_x.resize(2 * special.size());
+        for (std::size_t k = 0; k < special.size(); ++k)
+          {
+            special_x[2 * k]     = s.x[special[k]];
+            special_x[2 * k + 1] = s.y[special[k]];
+          }
+        double           *x = s.x.data(), *y = s.y.data();
+        std::atomic<bool> finite{true};
+        parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
+          // Distinct arrays, and the step in a register: the compiler may
+          // keep each node's values in registers and vectorise.
+          double *__restrict ux = vx, *__restrict uy = vy;
+          double *__restrict px = x, *__restrict py = y;
+          const double *__restrict gx = fx, *__restrict gy = fy;
+          const double *__restrict w = im;
+          const double h             = dt;
+          // x 0 + y 0 is zero if both are finite and NaN if not; an
+          // integer flag per node, not a sum of them, so that no chain of
+          // additions runs through the loop.
+          int bad = 0;
+          for (std::size_t i = i0; i < i1; ++i)
+            {
+              const double ax = ux[i] + h * gx[i] * w[i];
+              const double ay = uy[i] + h * gy[i] * w[i];
+              ux[i]           = ax;
+              uy[i]           = ay;
+              const double qx = px[i] + h * ax, qy = py[i] + h * ay;
+              px[i] = qx;
+              py[i] = qy;
+              bad |= !(qx * 0 + qy * 0 == 0);
+            }
+          if (bad)
+            finite.store(false, std::memory_order_relaxed);
+        });
+        fused_finite = finite.load();
+        for (std::size_t k = 0; k < special.size(); ++k)
+          {
+            x[special[k]] = special_x[2 * k];
+            y[special[k]] = special_x[2 * k + 1];
+          }
+      }
     // Damped nodes: (M + dt/2 C) v+ = M v* - dt/2 C v-, where
     // M v* = M v- + dt f is the undamped update just made.
     // One node per damped entry: independent work items.
@@ -179,29 +274,49 @@ namespace fdem
             contributors[c]->add_damping_dissipation(dissipated[c]);
       }
 
-    if (keep)
-      {
-        x_old = s.x;
-        y_old = s.y;
-      }
     // The drift is where a NaN or Inf of any force, velocity or prescribed
     // motion reaches the positions, which the contact search casts to
     // grid cells in the next step: a bad value is flagged here, every step
     // (one comparison per node), and the driver stops before using it.
-    double           *x = s.x.data(), *y = s.y.data();
-    std::atomic<bool> finite{true};
-    parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
-      double sum = 0;
-      for (std::size_t i = i0; i < i1; ++i)
-        {
-          x[i] += dt * vx[i];
-          y[i] += dt * vy[i];
-          sum += x[i] * 0 + y[i] * 0;
-        }
-      if (!(sum == 0))
-        finite.store(false, std::memory_order_relaxed);
-    });
-    finite_ = finite.load();
+    double *x = s.x.data(), *y = s.y.data();
+    if (fused)
+      {
+        // The special nodes' drift, after their damping and constraints.
+        double sum = 0;
+        for (const unsigned int i : special)
+          {
+            x[i] += dt * vx[i];
+            y[i] += dt * vy[i];
+            sum += x[i] * 0 + y[i] * 0;
+          }
+        finite_ = fused_finite && sum == 0;
+        // The fused pass saw the special nodes before their constraints,
+        // which may have replaced a bad velocity: a flag from it counts
+        // only if the positions now show it.
+        if (!fused_finite)
+          {
+            sum = 0;
+            for (std::size_t i = 0; i < n; ++i)
+              sum += x[i] * 0 + y[i] * 0;
+            finite_ = sum == 0;
+          }
+      }
+    else
+      {
+        std::atomic<bool> finite{true};
+        parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
+          int bad = 0;
+          for (std::size_t i = i0; i < i1; ++i)
+            {
+              x[i] += dt * vx[i];
+              y[i] += dt * vy[i];
+              bad |= !(x[i] * 0 + y[i] * 0 == 0);
+            }
+          if (bad)
+            finite.store(false, std::memory_order_relaxed);
+        });
+        finite_ = finite.load();
+      }
     s.time += dt;
     ++s.step;
     for (auto *c : contributors)

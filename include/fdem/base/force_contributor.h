@@ -53,6 +53,18 @@ namespace fdem
     virtual void
     add_forces(NodalState &s, double dt) = 0;
 
+    // A load that does not depend on the state (gravity's weights), as
+    // two arrays of one entry per node, or false. The integrator then
+    // starts each step's sum of the forces from it, in the pass that would
+    // zero them, and does not call add_forces(): one pass over the nodes
+    // fewer per step. Its forces come first in the sum, whatever the
+    // contributor's place in the list.
+    virtual bool
+    constant_load(const std::vector<double> *& /*fx*/,
+                  const std::vector<double> *& /*fy*/) const
+    {
+      return false;
+    }
     // Called once after the positions have been advanced to t + dt: update
     // histories (damage, slip, contact lists).
     virtual void

@@ -26,6 +26,12 @@ namespace fdem
     virtual void
     apply(NodalState &s, double t) = 0;
 
+    // Appends every node whose velocity apply() may set, or whose position
+    // it may read (the integrator advances the other nodes' positions in
+    // the pass that updates their velocities).
+    virtual void
+    nodes(std::vector<unsigned int> &list) const = 0;
+
     // Removes the constrained components of a nodal field (a displacement
     // direction, or unbalanced forces).
     virtual void

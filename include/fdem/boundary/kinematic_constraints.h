@@ -80,6 +80,10 @@ namespace fdem
     void
     apply(NodalState &s, double t) override;
 
+    // The constrained nodes and the members of the ties.
+    void
+    nodes(std::vector<unsigned int> &list) const override;
+
     // Zeroes the constrained components of a nodal vector (forces or
     // displacement increments); ties are left alone (each body's own
     // residual, as the static solve of one body needs).

@@ -144,6 +144,11 @@ namespace fdem
     std::vector<DampingPart> damping_parts;
     // Per damped node: v(n-1/2) and the damped update, x and y.
     std::vector<double> damp_vm, damp_vf;
+    // The damped and constrained nodes, whose positions advance after
+    // their velocities are final, and their positions before the step.
+    std::vector<unsigned int>  special, special_all;
+    std::vector<double>        special_x;
+    std::vector<unsigned char> special_mark;
     // Forces with tie groups shared out, for local damping.
     std::vector<double> tie_fx, tie_fy;
   };

@@ -31,6 +31,16 @@ namespace fdem
     void
     add_forces(NodalState &s, double dt) override;
 
+    // The weights: the integrator starts the sum of the forces from them.
+    bool
+    constant_load(const std::vector<double> *&fx,
+                  const std::vector<double> *&fy) const override
+    {
+      fx = &wx;
+      fy = &wy;
+      return true;
+    }
+
     void
     energy(const NodalState &s, std::vector<EnergyTerm> &terms) const override;
 
