@@ -15,16 +15,35 @@ namespace fdem
     // exact to round-off (the first term left out is below 1.3e-22 of the
     // result; J - 1 itself is exact) and several times cheaper than
     // std::log, which took 9 % of the planar slide's step.
+    // a b + c, rounded once where the machine has the instruction (the
+    // library's fma is a slow exact emulation without it).
+    inline double
+    multiply_add(const double a, const double b, const double c)
+    {
+#ifdef __FMA__
+      return std::fma(a, b, c);
+#else
+      return a * b + c;
+#endif
+    }
+
     inline double
     log_J(const double J)
     {
       const double e = J - 1;
       if (std::abs(e) < 1e-3)
-        return e *
-               (1 - e * (0.5 -
-                         e * (1. / 3 -
-                              e * (0.25 -
-                                   e * (0.2 - e * (1. / 6 - e * (1. / 7)))))));
+        {
+          // Estrin's scheme, (1 - e/2) + e^2 (1/3 - e/4) + e^4 (1/5 - e/6 +
+          // e^2/7), with explicit fused multiply-adds: four dependent
+          // operations instead of Horner's fourteen, in the hottest chain
+          // of the step.
+          const double e2 = e * e, e4 = e2 * e2;
+          const double p01 = multiply_add(-0.5, e, 1.);
+          const double p23 = multiply_add(-0.25, e, 1. / 3);
+          const double p46 =
+            multiply_add(e2, 1. / 7, multiply_add(-1. / 6, e, 0.2));
+          return e * multiply_add(e4, p46, multiply_add(e2, p23, p01));
+        }
       return std::log(J);
     }
 
