@@ -6,6 +6,9 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -17,6 +20,7 @@
 #include <fdem/fe/body.h>
 
 #include <cmath>
+#include <memory>
 
 namespace fdem
 {
@@ -112,17 +116,20 @@ namespace fdem
       return true;
     }
 
-    // Small-strain stiffness at the reference configuration.
+    // Small-strain stiffness at the reference configuration, into K set
+    // up on the pattern by `reinit`.
+    template <typename Matrix, typename Reinit>
     void
     assemble_stiffness(const Body                      &body,
                        const AffineConstraints<double> &cm,
-                       TrilinosWrappers::SparseMatrix  &K)
+                       Matrix                          &K,
+                       const Reinit                    &reinit)
     {
       const auto            &dh = body.dof_handler;
       const auto             n  = dh.n_dofs();
       DynamicSparsityPattern dsp(n);
       DoFTools::make_sparsity_pattern(dh, dsp, cm, false);
-      K.reinit(dsp);
+      reinit(dsp);
       const auto        &mat = body.parameters.material;
       const double       mu = mat.lame_mu(), lambda = mat.lame_lambda();
       FEValues<2>        fe_values(*body.mapping,
@@ -151,7 +158,6 @@ namespace fdem
           cell->get_dof_indices(local);
           cm.distribute_local_to_global(cell_matrix, local, K);
         }
-      K.compress(VectorOperation::add);
     }
 
     // The AMG preconditioner of the stiffness, with the body's rigid
@@ -172,6 +178,86 @@ namespace fdem
       data.constant_modes = modes;
       amg.initialize(K, data);
     }
+
+    // Bodies up to this many unknowns are solved by a sparse LU
+    // factorisation (UMFPACK), made once for all Newton iterations: exact,
+    // a few milliseconds for the bodies of a small scene, and without MPI,
+    // whose start (0.1 s and a helper process) was a fifth of such a run.
+    // Larger bodies, whose factors would grow past memory, keep CG with
+    // Trilinos' AMG. A 2D factor of 200,000 unknowns takes some 10^7
+    // entries.
+    constexpr types::global_dof_index direct_limit = 200000;
+
+    // The increment solve K du = r of the Newton iterations, by either
+    // way.
+    class IncrementSolver
+    {
+    public:
+      IncrementSolver(const Body &body, const AffineConstraints<double> &cm)
+          : direct(body.dof_handler.n_dofs() <= direct_limit)
+      {
+        if (direct)
+          {
+            assemble_stiffness(body,
+                               cm,
+                               Kd,
+                               [&](const DynamicSparsityPattern &dsp) {
+                                 pattern.copy_from(dsp);
+                                 Kd.reinit(pattern);
+                               });
+            lu.initialize(Kd);
+          }
+        else
+          {
+            // Trilinos' matrices and AMG need MPI (on MPI_COMM_SELF).
+            ensure_mpi();
+            Kt  = std::make_unique<TrilinosWrappers::SparseMatrix>();
+            amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+            assemble_stiffness(body,
+                               cm,
+                               *Kt,
+                               [&](const DynamicSparsityPattern &dsp) {
+                                 Kt->reinit(dsp);
+                               });
+            Kt->compress(VectorOperation::add);
+            set_up_amg(body, *Kt, *amg);
+          }
+      }
+
+      // Overwrites r (condensed) with the solution; returns the linear
+      // iterations (none for the factorisation).
+      unsigned int
+      solve(Vector<double> &r)
+      {
+        if (direct)
+          {
+            lu.solve(r);
+            return 0;
+          }
+        const IndexSet                all = complete_index_set(r.size());
+        TrilinosWrappers::MPI::Vector rhs(all, MPI_COMM_SELF),
+          sol(all, MPI_COMM_SELF);
+        for (types::global_dof_index i = 0; i < r.size(); ++i)
+          rhs[i] = r[i];
+        rhs.compress(VectorOperation::insert);
+        sol = 0;
+        SolverControl control(5000, 1e-10 * rhs.l2_norm());
+        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+        cg.solve(*Kt, sol, rhs, *amg);
+        for (types::global_dof_index i = 0; i < r.size(); ++i)
+          r[i] = sol[i];
+        return control.last_step();
+      }
+
+    private:
+      const bool           direct;
+      SparsityPattern      pattern;
+      SparseMatrix<double> Kd;
+      SparseDirectUMFPACK  lu;
+      // (Even constructed, Trilinos' objects call MPI.)
+      std::unique_ptr<TrilinosWrappers::SparseMatrix>    Kt;
+      std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+    };
 
     // The weight of the body, to measure the residual against.
     double
@@ -205,8 +291,6 @@ namespace fdem
                   const std::function<void(NodalState &)> &compute_forces,
                   const double                             tolerance)
   {
-    // Trilinos' matrices and AMG need MPI (on MPI_COMM_SELF).
-    ensure_mpi();
     GeostaticResult result;
     const auto     &dh = body.dof_handler;
     const auto      n  = dh.n_dofs();
@@ -214,16 +298,10 @@ namespace fdem
     AffineConstraints<double> cm;
     if (!increment_constraints(body, s, constraints, cm))
       return result;
-    TrilinosWrappers::SparseMatrix K;
-    assemble_stiffness(body, cm, K);
-    TrilinosWrappers::PreconditionAMG amg;
-    set_up_amg(body, K, amg);
-    const double weight = body_load(body, s, compute_forces);
+    IncrementSolver solver(body, cm);
+    const double    weight = body_load(body, s, compute_forces);
     if (weight == 0)
       return result;
-    const IndexSet                all = complete_index_set(n);
-    TrilinosWrappers::MPI::Vector rhs(all, MPI_COMM_SELF),
-      sol(all, MPI_COMM_SELF);
     Vector<double> r(n);
     std::fill(s.vx.begin(), s.vx.end(), 0.);
     std::fill(s.vy.begin(), s.vy.end(), 0.);
@@ -233,6 +311,7 @@ namespace fdem
         std::vector<double> rx(s.fx), ry(s.fy);
         constraints.zero_constrained(rx, ry);
         double res = 0;
+        r          = 0;
         for (unsigned int k = 0; k < body.n_nodes; ++k)
           {
             const unsigned int g  = body.first_node + k;
@@ -247,21 +326,14 @@ namespace fdem
             break;
           }
         cm.condense(r);
-        for (types::global_dof_index i = 0; i < n; ++i)
-          rhs[i] = r[i];
-        rhs.compress(VectorOperation::insert);
-        sol = 0;
-        SolverControl control(5000, 1e-10 * rhs.l2_norm());
-        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-        cg.solve(K, sol, rhs, amg);
-        cm.distribute(sol);
-        result.linear_iterations += control.last_step();
+        result.linear_iterations += solver.solve(r);
+        cm.distribute(r);
         ++result.newton_iterations;
         for (unsigned int k = 0; k < body.n_nodes; ++k)
           {
             const unsigned int g = body.first_node + k;
-            s.x[g] += sol[body.node_dof_x[k]];
-            s.y[g] += sol[body.node_dof_y[k]];
+            s.x[g] += r[body.node_dof_x[k]];
+            s.y[g] += r[body.node_dof_y[k]];
           }
       }
     return result;

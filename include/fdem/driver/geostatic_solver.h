@@ -22,7 +22,9 @@ namespace fdem
   // boundary constraints: Newton iterations on the residual of the explicit
   // scheme's own forces (so the dynamic run starts exactly at rest), with the
   // small-strain stiffness as tangent, assembled with deal.II and solved by
-  // CG preconditioned with Trilinos ML (AMG). Moves the body's nodes in s.
+  // its sparse LU factorisation (UMFPACK) up to 200,000 unknowns, by CG
+  // preconditioned with Trilinos ML (AMG) beyond. Moves the body's nodes in
+  // s.
   GeostaticResult
   solve_geostatic(const Body                              &body,
                   NodalState                              &s,
