@@ -210,34 +210,93 @@ namespace fdem
     if (grow)
       for (auto &list : newly_damaged_per_chunk)
         list.clear();
-    // Interface forces into the buffer (threads never write to one node),
-    // then a gather per node in the order of the interfaces.
-    if (parallel::n_threads() == 1)
-      interface_forces<true>(s, grow, 0, active.size());
-    else
+    // On one thread straight to the nodes; on several, one run of whole
+    // chunks per thread, straight to the nodes it touches first among the
+    // runs and to the buffer for the rest, which is added after the runs
+    // in their order: each node sums its terms in the order of the
+    // interfaces either way.
+    const unsigned int P = parallel::n_threads();
+    if (P == 1)
       {
-        // The buffer, on the first step on threads: a run on one
-        // thread does without it. Slots of broken interfaces hold zeros.
-        if (buffer.size() != node_list.size())
-          buffer.assign(node_list.size(), 0.);
-        parallel::for_range(active.size(),
-                            [&](const std::size_t k0, const std::size_t k1) {
-                              interface_forces<false>(s, grow, k0, k1);
-                            });
-        parallel::for_range(incidence.n_nodes(),
-                            [&](const std::size_t i0, const std::size_t i1) {
-                              gather_forces(s, i0, i1);
-                            });
+        interface_forces(s, grow, 0, active.size(), nullptr);
+        return;
       }
+    if (split_for != P || split_version != version ||
+        split_size != active.size())
+      split_runs(P);
+    if (buffer.size() != node_list.size())
+      buffer.assign(node_list.size(), 0.);
+    const std::size_t C = parallel::chunk_size;
+    parallel::for_range(
+      P,
+      [&](const std::size_t r0, const std::size_t r1) {
+        for (std::size_t r = r0; r < r1; ++r)
+          // Chunk by chunk: each chunk's list of newly damaged interfaces
+          // is filled by one thread.
+          for (std::size_t k0 = run_begin[r]; k0 < run_begin[r + 1]; k0 += C)
+            interface_forces(
+              s, grow, k0, std::min(k0 + C, run_begin[r + 1]), defer.data());
+      },
+      1);
+    const double *bf = buffer.data();
+    for (unsigned int r = 1; r < P; ++r)
+      for (const unsigned int slot : deferred_slots[r])
+        {
+          // End slot % 2 of interface slot / 4, on cell b's node (the
+          // opposite force) for slot % 4 >= 2.
+          const unsigned int node = node_list[slot];
+          const double      *g    = &bf[4 * (slot >> 2) + 2 * (slot & 1)];
+          if (slot & 2)
+            {
+              s.fx[node] += -g[0];
+              s.fy[node] += -g[1];
+            }
+          else
+            {
+              s.fx[node] += g[0];
+              s.fy[node] += g[1];
+            }
+        }
+  }
+
+  void
+  CohesiveInterfaces::split_runs(const unsigned int n_runs)
+  {
+    const std::size_t n = active.size(), C = parallel::chunk_size;
+    const std::size_t chunks = (n + C - 1) / C;
+    run_begin.assign(n_runs + 1, n);
+    for (unsigned int r = 0; r < n_runs; ++r)
+      run_begin[r] = std::min(n, r * chunks / n_runs * C);
+    defer.assign(node_list.size(), 0);
+    deferred_slots.assign(n_runs, {});
+    constexpr unsigned int    none = static_cast<unsigned int>(-1);
+    std::vector<unsigned int> first_run(n_local_nodes, none);
+    for (unsigned int r = 0; r < n_runs; ++r)
+      for (std::size_t k = run_begin[r]; k < run_begin[r + 1]; ++k)
+        for (unsigned int j = 0; j < 4; ++j)
+          {
+            const unsigned int slot = 4 * active[k] + j;
+            unsigned int      &fr   = first_run[node_list[slot] - first_node];
+            if (fr == none)
+              fr = r;
+            if (fr != r)
+              {
+                defer[slot] = 1;
+                deferred_slots[r].push_back(slot);
+              }
+          }
+    split_for     = n_runs;
+    split_version = version;
+    split_size    = n;
   }
 
   // Long on purpose: the hot loop kept in one piece for the compiler.
-  template <bool direct>
   void
-  CohesiveInterfaces::interface_forces(NodalState       &s,
-                                       const bool        grow,
-                                       const std::size_t k0,
-                                       const std::size_t k1)
+  CohesiveInterfaces::interface_forces(NodalState          &s,
+                                       const bool           grow,
+                                       const std::size_t    k0,
+                                       const std::size_t    k1,
+                                       const unsigned char *defer)
   {
     const double *x  = s.x.data();
     const double *y  = s.y.data();
@@ -251,18 +310,26 @@ namespace fdem
                          const unsigned int  e,
                          const double        gx,
                          const double        gy) {
-      if constexpr (direct)
+      if (defer == nullptr || !(defer[4 * i + e] | defer[4 * i + 2 + e]))
         {
           fx[nd[e]] += gx;
           fy[nd[e]] += gy;
           fx[nd[2 + e]] += -gx;
           fy[nd[2 + e]] += -gy;
+          return;
         }
-      else
+      // The force on b_e is the opposite: the deferred add negates it.
+      bf[4 * i + 2 * e]     = gx;
+      bf[4 * i + 2 * e + 1] = gy;
+      if (!defer[4 * i + e])
         {
-          // The force on b_e is the opposite: the gather negates it.
-          bf[4 * i + 2 * e]     = gx;
-          bf[4 * i + 2 * e + 1] = gy;
+          fx[nd[e]] += gx;
+          fy[nd[e]] += gy;
+        }
+      if (!defer[4 * i + 2 + e])
+        {
+          fx[nd[2 + e]] += -gx;
+          fy[nd[2 + e]] += -gy;
         }
     };
     auto &newly = newly_damaged_per_chunk[k0 / parallel::chunk_size];
@@ -381,40 +448,6 @@ namespace fdem
   }
 
   void
-  CohesiveInterfaces::gather_forces(NodalState       &s,
-                                    const std::size_t i0,
-                                    const std::size_t i1) const
-  {
-    const double *bf = buffer.data();
-    for (std::size_t i = i0; i < i1; ++i)
-      {
-        const std::size_t node = first_node + i;
-        double            fx = s.fx[node], fy = s.fy[node];
-        for (unsigned int j = incidence.begin[i]; j < incidence.begin[i + 1];
-             ++j)
-          {
-            // A broken interface's slots hold zeros (end_step(), after_load()).
-            const unsigned int slot = incidence.slots[j];
-            // Slot 4 i + j: end e = j % 2 of interface i, on cell b's node
-            // (the opposite force) for j >= 2.
-            const double *g = &bf[4 * (slot >> 2) + 2 * (slot & 1)];
-            if (slot & 2)
-              {
-                fx += -g[0];
-                fy += -g[1];
-              }
-            else
-              {
-                fx += g[0];
-                fy += g[1];
-              }
-          }
-        s.fx[node] = fx;
-        s.fy[node] = fy;
-      }
-  }
-
-  void
   CohesiveInterfaces::end_step(const NodalState &)
   {
     if (!have_trial)
@@ -483,9 +516,6 @@ namespace fdem
             broken_length += length[i];
             broken_list.push_back(i);
             any_broken = true;
-            // No force from now on: the gather adds its slots unchecked.
-            if (!buffer.empty())
-              std::fill_n(buffer.begin() + 4 * i, 4, 0.);
           }
       }
     if (any_broken)

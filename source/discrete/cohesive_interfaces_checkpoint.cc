@@ -109,11 +109,12 @@ namespace fdem
         c.energy_I  = energy_I[i];
         c.energy_II = energy_II[i];
       }
-    // What the next add_forces rebuilds: no trial state, the broken
-    // interfaces' force slots zero (the buffer is made again).
+    // What the next add_forces rebuilds: no trial state, the runs on
+    // threads cut again.
     for (auto &list : newly_damaged_per_chunk)
       list.clear();
     have_trial = false;
     buffer.clear();
+    split_for = 0;
   }
 } // namespace fdem

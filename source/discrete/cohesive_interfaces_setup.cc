@@ -136,21 +136,6 @@ namespace fdem
       throw InputError(msg.str());
     }
 
-    // The incidence of the buffer slots on their nodes; returns the first
-    // node, from which it numbers them.
-    unsigned int
-    build_incidence(const std::vector<unsigned int> &node_list,
-                    parallel::NodeIncidence         &incidence)
-    {
-      const auto [lo, hi] =
-        std::minmax_element(node_list.begin(), node_list.end());
-      const unsigned int        first_node = node_list.empty() ? 0 : *lo;
-      std::vector<unsigned int> node_of_slot(node_list.size());
-      for (std::size_t j = 0; j < node_list.size(); ++j)
-        node_of_slot[j] = node_list[j] - first_node;
-      incidence.build(node_of_slot, node_list.empty() ? 0 : *hi - *lo + 1);
-      return first_node;
-    }
   } // namespace
 
   void
@@ -222,11 +207,16 @@ namespace fdem
     const unsigned int n = length.size();
     slot.resize(n, no_slot);
     active = not_broken(state, broken_state);
-    // The scatter through a buffer (made on the first step on threads):
-    // slot 4 i + j holds what interface i adds to its node j; nodes are
+    // The runs on threads (cut on the first step on threads): nodes are
     // numbered from first_node.
-    first_node = build_incidence(node_list, incidence);
+    {
+      const auto [lo, hi] =
+        std::minmax_element(node_list.begin(), node_list.end());
+      first_node    = node_list.empty() ? 0 : *lo;
+      n_local_nodes = node_list.empty() ? 0 : *hi - *lo + 1;
+    }
     buffer.clear();
+    split_for = 0;
     // The lists of interface numbers do not grow in the step loop.
     damaged_list.reserve(n);
     broken_list.reserve(n);

@@ -240,17 +240,20 @@ namespace fdem
                0.;
     }
 
-    // Forces of the active interfaces [k0, k1) into the buffer, or, on one
-    // thread (direct), straight onto the nodes: that adds the same terms
-    // in the same order as the gather (increasing interface index per
-    // node), so the results are the same, bit for bit.
-    template <bool direct>
+    // Forces of the active interfaces [k0, k1) straight onto the nodes, but
+    // for the slots flagged in `defer` (none if null), whose forces go to
+    // the buffer. Each node then sums its terms in the order of the
+    // interfaces (increasing index), on one thread as on several.
     void
-    interface_forces(NodalState &s, bool grow, std::size_t k0, std::size_t k1);
-    // Adds the buffered forces of unbroken interfaces to the nodes
-    // first_node + [i0, i1), in the order of the interfaces.
+    interface_forces(NodalState          &s,
+                     bool                 grow,
+                     std::size_t          k0,
+                     std::size_t          k1,
+                     const unsigned char *defer);
+    // Cuts the active list into one run of whole chunks per thread and
+    // flags the slots whose node a lower run touches first (`defer`).
     void
-    gather_forces(NodalState &s, std::size_t i0, std::size_t i1) const;
+    split_runs(unsigned int n_runs);
 
     std::vector<Law> laws;
 
@@ -303,14 +306,22 @@ namespace fdem
     std::vector<unsigned int> free_softening; // slots given back on breaking
     PagedVector<Crack>        cracks;         // in the order of breaking
 
-    // The scatter through a buffer: what interface i adds to its node j
-    // is slot 4 i + j of the incidence, which lists the slots of each
-    // node; the buffer holds the force of each end e on cell a's node,
-    // (x, y) at 4 i + 2 e, and the gather negates it for cell b's node
-    // (exactly what was added before, in half the memory).
-    unsigned int            first_node = 0;
-    parallel::NodeIncidence incidence;
-    std::vector<double>     buffer;
+    // The scatter on several threads: one run of the active list per
+    // thread, straight to the nodes that run touches first among the
+    // runs. What interface i adds to its node j (slot 4 i + j) in a later
+    // run is deferred: the buffer holds the force of each end e on cell
+    // a's node, (x, y) at 4 i + 2 e (cell b's node takes its opposite),
+    // and the deferred slots of each run are added after the runs, run by
+    // run. Nodes are numbered from first_node in the flags.
+    unsigned int                           first_node = 0, n_local_nodes = 0;
+    std::vector<double>                    buffer;
+    std::vector<unsigned char>             defer;
+    std::vector<std::size_t>               run_begin;
+    std::vector<std::vector<unsigned int>> deferred_slots;
+    // What the runs were cut for: the thread count, the breaking version
+    // and the active list's size (0: not cut).
+    unsigned int split_for = 0, split_version = 0;
+    std::size_t  split_size = 0;
     // Interfaces that started to soften in the last add_forces with
     // dt > 0, with their trial states (they have no softening slot yet),
     // per chunk of the active list; end_step takes them in chunk order.
