@@ -152,23 +152,14 @@ namespace fdem
         // constraints change after the update (`special`) are put back
         // where they were and drift after them, below. The same
         // operations on the same values as the two passes.
-        // (Each once: a mark per node instead of a sort, every step, as
-        // the constraints may change between steps.)
-        special_all.clear();
-        for (const auto &d : damped)
-          special_all.push_back(d.node);
-        if (constraints)
-          constraints->nodes(special_all);
-        special_mark.resize(n, 0);
+        // (Listed every step, as the constraints may change between
+        // steps; a node listed twice is put back and drifted from its
+        // saved position twice, to the same place.)
         special.clear();
-        for (const unsigned int i : special_all)
-          if (!special_mark[i])
-            {
-              special_mark[i] = 1;
-              special.push_back(i);
-            }
-        for (const unsigned int i : special)
-          special_mark[i] = 0;
+        for (const auto &d : damped)
+          special.push_back(d.node);
+        if (constraints)
+          constraints->nodes(special);
         special_x.resize(2 * special.size());
         for (std::size_t k = 0; k < special.size(); ++k)
           {
@@ -281,12 +272,14 @@ namespace fdem
     double *x = s.x.data(), *y = s.y.data();
     if (fused)
       {
-        // The special nodes' drift, after their damping and constraints.
+        // The special nodes' drift from their saved positions, after their
+        // damping and constraints.
         double sum = 0;
-        for (const unsigned int i : special)
+        for (std::size_t k = 0; k < special.size(); ++k)
           {
-            x[i] += dt * vx[i];
-            y[i] += dt * vy[i];
+            const unsigned int i = special[k];
+            x[i]                 = special_x[2 * k] + dt * vx[i];
+            y[i]                 = special_x[2 * k + 1] + dt * vy[i];
             sum += x[i] * 0 + y[i] * 0;
           }
         finite_ = fused_finite && sum == 0;

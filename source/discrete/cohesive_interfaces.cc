@@ -267,24 +267,19 @@ namespace fdem
     run_begin.assign(n_runs + 1, n);
     for (unsigned int r = 0; r < n_runs; ++r)
       run_begin[r] = std::min(n, r * chunks / n_runs * C);
-    defer.assign(node_list.size(), 0);
-    deferred_slots.assign(n_runs, {});
-    constexpr unsigned int    none = static_cast<unsigned int>(-1);
-    std::vector<unsigned int> first_run(n_local_nodes, none);
-    for (unsigned int r = 0; r < n_runs; ++r)
-      for (std::size_t k = run_begin[r]; k < run_begin[r + 1]; ++k)
+    parallel::defer_slots_of_later_runs(
+      run_begin,
+      node_list.size(),
+      n_local_nodes,
+      [&](const std::size_t k, const auto &visit) {
         for (unsigned int j = 0; j < 4; ++j)
           {
             const unsigned int slot = 4 * active[k] + j;
-            unsigned int      &fr   = first_run[node_list[slot] - first_node];
-            if (fr == none)
-              fr = r;
-            if (fr != r)
-              {
-                defer[slot] = 1;
-                deferred_slots[r].push_back(slot);
-              }
+            visit(slot, node_list[slot] - first_node);
           }
+      },
+      defer,
+      deferred_slots);
     split_for     = n_runs;
     split_version = version;
     split_size    = n;
@@ -310,23 +305,20 @@ namespace fdem
                          const unsigned int  e,
                          const double        gx,
                          const double        gy) {
-      if (defer == nullptr || !(defer[4 * i + e] | defer[4 * i + 2 + e]))
+      const bool later_a = defer != nullptr && defer[4 * i + e];
+      const bool later_b = defer != nullptr && defer[4 * i + 2 + e];
+      if (later_a | later_b)
         {
-          fx[nd[e]] += gx;
-          fy[nd[e]] += gy;
-          fx[nd[2 + e]] += -gx;
-          fy[nd[2 + e]] += -gy;
-          return;
+          // The force on b_e is the opposite: the deferred add negates it.
+          bf[4 * i + 2 * e]     = gx;
+          bf[4 * i + 2 * e + 1] = gy;
         }
-      // The force on b_e is the opposite: the deferred add negates it.
-      bf[4 * i + 2 * e]     = gx;
-      bf[4 * i + 2 * e + 1] = gy;
-      if (!defer[4 * i + e])
+      if (!later_a)
         {
           fx[nd[e]] += gx;
           fy[nd[e]] += gy;
         }
-      if (!defer[4 * i + 2 + e])
+      if (!later_b)
         {
           fx[nd[2 + e]] += -gx;
           fy[nd[2 + e]] += -gy;

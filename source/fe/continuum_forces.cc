@@ -357,25 +357,18 @@ namespace fdem
       blk.run_begin.resize(P + 1);
       for (unsigned int r = 0; r <= P; ++r)
         blk.run_begin[r] = n * r / P;
-      const unsigned int        none = std::numeric_limits<unsigned int>::max();
-      std::vector<unsigned int> first_run(blk.incidence.n_nodes(), none);
-      blk.deferred.assign(blk.buffer_x.size(), 0);
-      blk.deferred_slots.assign(P, {});
-      for (unsigned int r = 0; r < P; ++r)
-        for (std::size_t e = blk.run_begin[r]; e < blk.run_begin[r + 1]; ++e)
+      parallel::defer_slots_of_later_runs(
+        blk.run_begin,
+        blk.buffer_x.size(),
+        blk.incidence.n_nodes(),
+        [&](const std::size_t e, const auto &visit) {
           for (unsigned int q = 0; q < nq; ++q)
             for (unsigned int k = 0; k < nn; ++k)
-              {
-                const unsigned int i = blk.nodes[nn * e + k] - blk.first_node;
-                if (first_run[i] == none)
-                  first_run[i] = r;
-                if (first_run[i] != r)
-                  {
-                    const unsigned int slot = (nq * e + q) * nn + k;
-                    blk.deferred[slot]      = 1;
-                    blk.deferred_slots[r].push_back(slot);
-                  }
-              }
+              visit((nq * e + q) * nn + k,
+                    blk.nodes[nn * e + k] - blk.first_node);
+        },
+        blk.deferred,
+        blk.deferred_slots);
     }
   } // namespace
 

@@ -84,6 +84,42 @@ namespace fdem
       return s;
     }
 
+    // A scatter cut into runs, one per thread, straight to the nodes but
+    // for the slots whose node a lower run touches first: those are
+    // flagged in `deferred` (per slot) and listed per run in
+    // `deferred_slots`, to be added after the runs, run by run, so that
+    // each node sums its terms in the serial order. Items
+    // [run_begin[r], run_begin[r + 1]) form run r; for_slots(item, visit)
+    // calls visit(slot, node) for each slot of an item in the serial order,
+    // nodes numbered from 0 to n_nodes.
+    template <typename Index, typename ForSlots>
+    void
+    defer_slots_of_later_runs(
+      const std::vector<Index>               &run_begin,
+      const std::size_t                       n_slots,
+      const std::size_t                       n_nodes,
+      const ForSlots                         &for_slots,
+      std::vector<unsigned char>             &deferred,
+      std::vector<std::vector<unsigned int>> &deferred_slots)
+    {
+      const std::size_t         n_runs = run_begin.size() - 1;
+      constexpr unsigned int    none   = static_cast<unsigned int>(-1);
+      std::vector<unsigned int> first_run(n_nodes, none);
+      deferred.assign(n_slots, 0);
+      deferred_slots.assign(n_runs, {});
+      for (unsigned int r = 0; r < n_runs; ++r)
+        for (std::size_t e = run_begin[r]; e < run_begin[r + 1]; ++e)
+          for_slots(e, [&](const unsigned int slot, const unsigned int node) {
+            if (first_run[node] == none)
+              first_run[node] = r;
+            if (first_run[node] != r)
+              {
+                deferred[slot] = 1;
+                deferred_slots[r].push_back(slot);
+              }
+          });
+    }
+
     // Incidence of work-item slots on nodes, for the gather of a scatter:
     // for node i, slots[begin[i]] ... slots[begin[i + 1] - 1] in the order
     // in which a serial loop over the items adds to node i.

@@ -146,9 +146,8 @@ namespace fdem
     std::vector<double> damp_vm, damp_vf;
     // The damped and constrained nodes, whose positions advance after
     // their velocities are final, and their positions before the step.
-    std::vector<unsigned int>  special, special_all;
-    std::vector<double>        special_x;
-    std::vector<unsigned char> special_mark;
+    std::vector<unsigned int> special;
+    std::vector<double>       special_x;
     // Forces with tie groups shared out, for local damping.
     std::vector<double> tie_fx, tie_fy;
   };
