@@ -206,11 +206,17 @@ namespace
   }
 
   // One scene in this process: the time per step with 1 and with 2
-  // threads on the same set-up, each the best of three windows taken
-  // alternately (1, 2, 1, 2, 1, 2 threads) after a warm-up of a quarter
-  // window; a window has `budget` triangle-steps (at least 20 steps). Also
-  // the contact contributor's share of the best one-thread window per
-  // active pair, and the peak RSS of the process.
+  // threads on the same set-up, each the best of four windows taken in the
+  // order 1, 2, 2, 1, 1, 2, 2, 1 threads after a warm-up of a quarter
+  // window; a window has `budget` triangle-steps (at least 20 steps). The
+  // speed-up is the sum of the one-thread windows over that of the
+  // two-thread ones: both sets have the same mean place in the run, so a
+  // step whose cost drifts as the scene evolves (the planar slide's grows
+  // by a third over the windows as the block settles on its joint) does
+  // not bias it, as it biased the ratio of the best windows of 1, 2, 1, 2,
+  // 1, 2 (the two-thread ones always later). Also the contact
+  // contributor's share of the best one-thread window per active pair,
+  // and the peak RSS of the process.
   void
   time_scene(const std::string &kind, const unsigned int n, const double budget)
   {
@@ -220,12 +226,13 @@ namespace
     const auto &c = sim->contact();
     dealii::MultithreadInfo::set_thread_limit(1);
     sim->advance(std::max(5u, steps / 4));
-    double ns[2] = {1e300, 1e300}, pair_ns = 0, pairs = 0;
-    for (unsigned int w = 0; w < 6; ++w)
+    double ns[2] = {1e300, 1e300}, sum[2] = {0, 0}, pair_ns = 0, pairs = 0;
+    const unsigned int order[8] = {1, 2, 2, 1, 1, 2, 2, 1};
+    for (unsigned int w = 0; w < 8; ++w)
       {
         // FDEM_BENCH_THREADS=N: every window with N threads (profiling).
         const char        *only_n  = std::getenv("FDEM_BENCH_THREADS");
-        const unsigned int threads = only_n ? std::atoi(only_n) : 1 + w % 2;
+        const unsigned int threads = only_n ? std::atoi(only_n) : order[w];
         dealii::MultithreadInfo::set_thread_limit(threads);
         const double c0 = c.seconds();
         double       p  = 0;
@@ -242,6 +249,10 @@ namespace
         if (only_n)
           std::fprintf(
             stderr, "window %u, %u threads: %.1f ns\n", w, threads, v);
+        // (FDEM_BENCH_THREADS beyond 2 is timed and printed, not kept.)
+        if (threads < 1 || threads > 2)
+          continue;
+        sum[threads - 1] += v;
         if (v < ns[threads - 1])
           {
             ns[threads - 1] = v;
@@ -268,14 +279,15 @@ namespace
     for (double &v : ns)
       if (v == 1e300)
         v = std::nan("");
-    std::printf("ROW %u %u %.3f %.3f %.1f %.1f %.1f\n",
+    std::printf("ROW %u %u %.3f %.3f %.1f %.1f %.1f %.3f\n",
                 sim->n_cells(),
                 static_cast<unsigned int>(sim->state().n_nodes()),
                 ns[0],
                 ns[1],
                 peak_rss_mb(),
                 pairs,
-                pair_ns);
+                pair_ns,
+                sum[0] > 0 && sum[1] > 0 ? sum[0] / sum[1] : std::nan(""));
   }
 
   struct Row
@@ -283,6 +295,7 @@ namespace
     std::string  scene;
     unsigned int cells = 0, nodes = 0;
     double       ns1 = 0, ns2 = 0, rss_mb = 0, pairs = 0, pair_ns = 0;
+    double       speedup = 0; // drift-free: time_scene()
   };
 
   // Runs one scene in a child process (for its own peak RSS).
@@ -302,14 +315,15 @@ namespace
         char line[512];
         while (fgets(line, sizeof(line), p))
           std::sscanf(line,
-                      "ROW %u %u %lf %lf %lf %lf %lf",
+                      "ROW %u %u %lf %lf %lf %lf %lf %lf",
                       &r.cells,
                       &r.nodes,
                       &r.ns1,
                       &r.ns2,
                       &r.rss_mb,
                       &r.pairs,
-                      &r.pair_ns);
+                      &r.pair_ns,
+                      &r.speedup);
         pclose(p);
       }
     return r;
@@ -468,7 +482,7 @@ main(int argc, char **argv)
                     r.ns1,
                     probe > 0 ? r.ns1 / probe : 0.,
                     r.ns2,
-                    r.ns2 > 0 ? r.ns1 / r.ns2 : 0.,
+                    r.speedup,
                     r.pairs,
                     r.pairs > 0 ?
                       std::to_string(std::lround(r.pair_ns)).c_str() :
