@@ -15,6 +15,7 @@ for r in $(seq "${1:-3}"); do
             "cracked 100 2000000" "rubble 25 4000000" \
             "planar_slide 25 6000000" "rockfall 25 6000000"; do
     # ROW triangles nodes ns_1thread ns_2threads rss_MB pairs ns_per_pair
+    #     speed-up (sums of the 1,2,2,1,1,2,2,1 windows)
     echo "$sc: $(./fdem_bench --scene $sc 2>/dev/null | tail -1)"
   done
 done
