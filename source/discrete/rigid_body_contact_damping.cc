@@ -141,6 +141,8 @@ namespace fdem
     // index in this step's list: one look-up per contact.
     pairs.clear();
     ++pass;
+    std::uint64_t last_key   = 0;
+    Cycle        *last_cycle = nullptr;
     contact_pair.assign(contacts.size(), -1);
     contact_supported.assign(contacts.size(), 0);
     wn.resize(contacts.size());
@@ -191,15 +193,27 @@ namespace fdem
         wt[k] = (va[0] - vb[0]) * c.t[0] + (va[1] - vb[1]) * c.t[1];
         // Sides in the order of the key, so that a pair's sums do not
         // depend on which side was the contactor.
+        // Contacts in key order come in runs of one pair of fragments (the
+        // triangles of one face against the body beyond): the run's cycle
+        // is looked up once, not once per contact (a look-up is two cache
+        // misses, the map's slot and the cycle). It saves two look-ups in
+        // three in the rubble bench, whose blocks have faces of several
+        // triangles, and one in thirteen in the cracked one, whose
+        // fragments have four triangles on average.
         const std::uint64_t key = pair_key(lc, lt);
-        bool                inserted;
-        unsigned int       &ci = cycle_of.insert(key, inserted);
-        if (inserted)
+        if (key != last_key || last_cycle == nullptr)
           {
-            ci = cycles.size();
-            cycles.emplace_back();
+            bool          inserted;
+            unsigned int &ci = cycle_of.insert(key, inserted);
+            if (inserted)
+              {
+                ci = cycles.size();
+                cycles.emplace_back();
+              }
+            last_key   = key;
+            last_cycle = &cycles[ci];
           }
-        Cycle &cycle = cycles[ci];
+        Cycle &cycle = *last_cycle;
         if (cycle.pass != pass)
           {
             // The pair's first contact in this step.
