@@ -191,15 +191,15 @@ namespace fdem
                 w * (s.fx[node] * c.n[0] + s.fy[node] * c.n[1]) / s.mass[node];
           }
         wt[k] = (va[0] - vb[0]) * c.t[0] + (va[1] - vb[1]) * c.t[1];
-        // Sides in the order of the key, so that a pair's sums do not
-        // depend on which side was the contactor.
         // Contacts in key order come in runs of one pair of fragments (the
         // triangles of one face against the body beyond): the run's cycle
         // is looked up once, not once per contact (a look-up is two cache
         // misses, the map's slot and the cycle). It saves two look-ups in
         // three in the rubble bench, whose blocks have faces of several
         // triangles, and one in thirteen in the cracked one, whose
-        // fragments have four triangles on average.
+        // fragments have four triangles on average. (The pair's key has
+        // its sides in label order, so that its sums do not depend on
+        // which side was the contactor.)
         const std::uint64_t key = pair_key(lc, lt);
         if (key != last_key || last_cycle == nullptr)
           {
