@@ -61,9 +61,7 @@ namespace fdem
       rebuild_keys();
     const auto t1 = std::chrono::steady_clock::now();
     seconds_search += std::chrono::duration<double>(t1 - t0).count();
-    last_dt = dt;
-    removed.clear();
-    levers.clear();
+    last_dt      = dt;
     active_pairs = 0;
     sum_normal   = 0;
 
@@ -116,13 +114,6 @@ namespace fdem
                                  std::max(parallel::contact_chunk_size,
                                           (n_keys + 1023) / 1024);
     contact_chunks.resize((n_keys + keys_per_chunk - 1) / keys_per_chunk);
-    if (contact_chunks.size() == 1)
-      {
-        contact_chunks[0].levers  = std::move(levers);
-        contact_chunks[0].removed = std::move(removed);
-        levers.clear();
-        removed.clear();
-      }
     for (auto &c : contact_chunks)
       {
         c.wall_adds.clear();
@@ -432,34 +423,14 @@ namespace fdem
                 fx[a.node] += a.gx;
                 fy[a.node] += a.gy;
               }
-            const unsigned int offset = levers.size();
-            if (contact_chunks.size() == 1)
-              {
-                // One chunk: its lists become the step's, and take the step's
-                // storage back at the next step (a copy held them twice).
-                levers  = std::move(c.levers);
-                removed = std::move(c.removed);
-              }
-            else
-              {
-                // Copied into the step's lists and let go: the chunks'
-                // lists and the step's would otherwise all be held at the
-                // contacts' peak (on two threads a tenth of a cracking
-                // body's memory); only the lists of the batch being
-                // computed exist beside the step's.
-                levers.insert(levers.end(), c.levers.begin(), c.levers.end());
-                removed.insert(removed.end(),
-                               c.removed.begin(),
-                               c.removed.end());
-                std::vector<std::pair<unsigned int, double>>().swap(c.levers);
-                std::vector<NodalForce>().swap(c.removed);
-              }
+            // The levers and removed forces stay in the chunk's lists until
+            // end_step(), each held once: copying them into one list for
+            // the step, and letting the chunk's go, cost a reallocation of
+            // every chunk's lists at every step (on two threads a tenth of
+            // the rubble's step in malloc and free, doc/performance.md).
             active_pairs += c.active_pairs;
             for (auto &pd : c.pend)
-              {
-                pd.dc.lever_begin += offset;
-                pd.dc.lever_end += offset;
-              }
+              pd.dc.levers = c.levers.data();
           }
       }
     for (const auto &c : contact_chunks)
@@ -477,7 +448,7 @@ namespace fdem
           for (Pending &pd : chunk.pend)
             if (pd.dc.N > 0)
               damped_contacts.push_back(&pd.dc);
-        rigid_damping.add_forces(s, dt, damped_contacts, levers);
+        rigid_damping.add_forces(s, dt, damped_contacts);
       }
     seconds_total +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
@@ -521,7 +492,7 @@ namespace fdem
           double       vt = 0;
           for (unsigned int q = pd.dc.lever_begin; q < pd.dc.lever_end; ++q)
             {
-              const auto &[p, c] = levers[q];
+              const auto &[p, c] = chunk.levers[q];
               vt += c * (pd.dc.t[0] * s.vx[p] + pd.dc.t[1] * s.vy[p]);
             }
           const double work_t = pd.dc.T * 0.5 * (vt + pd.vt_old) * last_dt;
@@ -542,10 +513,11 @@ namespace fdem
     for (; o < committed.size(); ++o)
       release(committed[o]);
     committed.swap(next_committed);
-    for (const auto &r : removed)
-      dissipated_impact +=
-        0.5 * (r.gx * s.vx[r.node] + r.gy * s.vy[r.node] + r.power_old) *
-        last_dt;
+    for (const auto &chunk : contact_chunks)
+      for (const auto &r : chunk.removed)
+        dissipated_impact +=
+          0.5 * (r.gx * s.vx[r.node] + r.gy * s.vy[r.node] + r.power_old) *
+          last_dt;
     walls_.end_step(s, last_dt);
     bonds_.end_step(s, joints, dissipated_joint);
   }

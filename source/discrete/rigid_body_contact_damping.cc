@@ -67,8 +67,7 @@ namespace fdem
   void
   RigidBodyContactDamping::add_forces(NodalState                   &s,
                                       const double                  dt,
-                                      const std::vector<Contact *> &contacts,
-                                      const Levers                 &levers)
+                                      const std::vector<Contact *> &contacts)
   {
     last_dt = dt;
     for (const auto &sn : support)
@@ -185,7 +184,7 @@ namespace fdem
              contact_supported[k] && l < c.lever_end;
              ++l)
           {
-            const auto [node, w] = levers[l];
+            const auto [node, w] = c.levers[l];
             if (fragment(node) < 0 && s.mass[node] > 0)
               dw +=
                 w * (s.fx[node] * c.n[0] + s.fy[node] * c.n[1]) / s.mass[node];
@@ -279,7 +278,7 @@ namespace fdem
             const auto &c = *contacts[pair_contacts[i]];
             for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
               {
-                const auto [p, w] = levers[l];
+                const auto [p, w] = c.levers[l];
                 if (fragment(p) >= 0)
                   continue;
                 int &slot = support_slot[p];
@@ -462,7 +461,7 @@ namespace fdem
         if (contact_supported[k])
           for (unsigned int l = c.lever_begin; l < c.lever_end; ++l)
             {
-              const auto [p, w] = levers[l];
+              const auto [p, w] = c.levers[l];
               if (fragment(p) >= 0)
                 continue;
               auto &sn = support[support_slot[p]];

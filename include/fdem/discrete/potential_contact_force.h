@@ -332,15 +332,14 @@ namespace fdem
       double       gx, gy;
       double       power_old;
     };
-    // Impact law: nodal forces removed by the unloading factor this step,
-    // whose work over the step is the impact dissipation.
-    std::vector<NodalForce> removed;
-    // Per contact, the nodes its tangential and damping forces act on and
-    // their weights, for the work of those forces over the step.
-    std::vector<std::pair<unsigned int, double>> levers;
-    double                                       last_dt = 0;
+    double last_dt = 0;
     // What one chunk of contacts adds, in the order of a serial loop:
-    // nodal forces, removed forces and levers (as above), and its keys.
+    // nodal forces; the nodal forces removed by the impact law's unloading
+    // factor this step, whose work over the step is the impact
+    // dissipation; per contact the nodes its tangential and damping forces
+    // act on and their weights (levers), for the work of those forces over
+    // the step; and its active contacts. The removed forces and levers are
+    // read in end_step().
     struct NodalAdd
     {
       unsigned int node;

@@ -7,6 +7,7 @@
 #include <fdem/discrete/free_fragments.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace fdem
@@ -85,13 +86,13 @@ namespace fdem
       // The forces this adds on c at P (normal brake, tangential dashpot),
       // filled by add_forces(); the opposite acts on t.
       double brake = 0, dashpot = 0;
-      // The contact's levers [lever_begin, lever_end) in the list given to
-      // add_forces(): (node, c) with the velocity at P of side c minus that
-      // of side t the sum of c v(node), and a force g on c at P (-g on t)
-      // the nodal forces c g.
-      unsigned int lever_begin = 0, lever_end = 0;
+      // The contact's levers levers[lever_begin] ... levers[lever_end - 1]
+      // (the caller's list, valid through add_forces()): (node, c) with the
+      // velocity at P of side c minus that of side t the sum of c v(node),
+      // and a force g on c at P (-g on t) the nodal forces c g.
+      const std::pair<unsigned int, double> *levers      = nullptr;
+      unsigned int                           lever_begin = 0, lever_end = 0;
     };
-    using Levers = std::vector<std::pair<unsigned int, double>>;
 
     // Adds the forces of the step for `contacts` (the active contacts, in
     // a fixed order; the caller's records, whose brake and dashpot this
@@ -99,8 +100,7 @@ namespace fdem
     void
     add_forces(NodalState                   &s,
                double                        dt,
-               const std::vector<Contact *> &contacts,
-               const Levers                 &levers);
+               const std::vector<Contact *> &contacts);
 
     // The work of the forces of the step (exact, from the rigid modes).
     void
