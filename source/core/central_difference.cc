@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 namespace fdem
 {
@@ -75,19 +76,31 @@ namespace fdem
   {
     compute_forces(s, dt);
     const std::size_t n = s.n_nodes();
+    have_old            = keep;
+    // Without local or kinetic damping (the run, not the relaxation) the
+    // positions advance in the pass of the velocities.
+    const bool fused = local_damping == 0 && !kinetic_damping;
+    // The level kept: v(n-1/2) and x(n) (the positions change only in the
+    // drift below). In the fused pass each node's values are written as it
+    // reads them; four copies of the arrays before it were a seventh of a
+    // step of the intact block at 80,000 triangles, on the main thread,
+    // when kept every tenth step (the bench).
     if (keep)
       {
-        vx_old   = s.vx;
-        vy_old   = s.vy;
-        have_old = true;
-      }
-    else
-      have_old = false;
-    // (The positions change only in the drift below.)
-    if (keep)
-      {
-        x_old = s.x;
-        y_old = s.y;
+        for (auto *v : {&vx_old, &vy_old, &x_old, &y_old})
+          v->resize(n);
+        if (!fused)
+          parallel::for_range(
+            n, [&](const std::size_t i0, const std::size_t i1) {
+              std::copy(s.vx.begin() + i0,
+                        s.vx.begin() + i1,
+                        vx_old.begin() + i0);
+              std::copy(s.vy.begin() + i0,
+                        s.vy.begin() + i1,
+                        vy_old.begin() + i0);
+              std::copy(s.x.begin() + i0, s.x.begin() + i1, x_old.begin() + i0);
+              std::copy(s.y.begin() + i0, s.y.begin() + i1, y_old.begin() + i0);
+            });
       }
     if (constraints)
       constraints->save_velocities(s);
@@ -103,10 +116,7 @@ namespace fdem
 
     double       *vx = s.vx.data(), *vy = s.vy.data();
     const double *fx = s.fx.data(), *fy = s.fy.data(), *im = s.inv_mass.data();
-    // Without local or kinetic damping (the run, not the relaxation) the
-    // positions advance in the pass of the velocities.
-    const bool fused        = local_damping == 0 && !kinetic_damping;
-    bool       fused_finite = true;
+    bool          fused_finite = true;
     if (local_damping > 0)
       {
         // Local damping opposes each node's own unbalanced force; for tied
@@ -168,31 +178,49 @@ namespace fdem
           }
         double           *x = s.x.data(), *y = s.y.data();
         std::atomic<bool> finite{true};
+        const auto        pass =
+          [&](const std::size_t i0, const std::size_t i1, auto kept) {
+            // Distinct arrays, and the step in a register: the compiler may
+            // keep each node's values in registers and vectorise.
+            double *__restrict ux = vx, *__restrict uy = vy;
+            double *__restrict px = x, *__restrict py = y;
+            const double *__restrict gx = fx, *__restrict gy = fy;
+            const double *__restrict w = im;
+            double *__restrict ox      = vx_old.data();
+            double *__restrict oy      = vy_old.data();
+            double *__restrict qx_old  = x_old.data();
+            double *__restrict qy_old  = y_old.data();
+            const double h             = dt;
+            // x 0 + y 0 is zero if both are finite and NaN if not; an
+            // integer flag per node, not a sum of them, so that no chain of
+            // additions runs through the loop.
+            int bad = 0;
+            for (std::size_t i = i0; i < i1; ++i)
+              {
+                if constexpr (decltype(kept)::value)
+                  {
+                    ox[i]     = ux[i];
+                    oy[i]     = uy[i];
+                    qx_old[i] = px[i];
+                    qy_old[i] = py[i];
+                  }
+                const double ax = ux[i] + h * gx[i] * w[i];
+                const double ay = uy[i] + h * gy[i] * w[i];
+                ux[i]           = ax;
+                uy[i]           = ay;
+                const double qx = px[i] + h * ax, qy = py[i] + h * ay;
+                px[i] = qx;
+                py[i] = qy;
+                bad |= !(qx * 0 + qy * 0 == 0);
+              }
+            if (bad)
+              finite.store(false, std::memory_order_relaxed);
+          };
         parallel::for_range(n, [&](const std::size_t i0, const std::size_t i1) {
-          // Distinct arrays, and the step in a register: the compiler may
-          // keep each node's values in registers and vectorise.
-          double *__restrict ux = vx, *__restrict uy = vy;
-          double *__restrict px = x, *__restrict py = y;
-          const double *__restrict gx = fx, *__restrict gy = fy;
-          const double *__restrict w = im;
-          const double h             = dt;
-          // x 0 + y 0 is zero if both are finite and NaN if not; an
-          // integer flag per node, not a sum of them, so that no chain of
-          // additions runs through the loop.
-          int bad = 0;
-          for (std::size_t i = i0; i < i1; ++i)
-            {
-              const double ax = ux[i] + h * gx[i] * w[i];
-              const double ay = uy[i] + h * gy[i] * w[i];
-              ux[i]           = ax;
-              uy[i]           = ay;
-              const double qx = px[i] + h * ax, qy = py[i] + h * ay;
-              px[i] = qx;
-              py[i] = qy;
-              bad |= !(qx * 0 + qy * 0 == 0);
-            }
-          if (bad)
-            finite.store(false, std::memory_order_relaxed);
+          if (keep)
+            pass(i0, i1, std::true_type());
+          else
+            pass(i0, i1, std::false_type());
         });
         fused_finite = finite.load();
         for (std::size_t k = 0; k < special.size(); ++k)
