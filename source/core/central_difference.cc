@@ -41,6 +41,8 @@ namespace fdem
   void
   CentralDifference::compute_forces(NodalState &s, const double dt)
   {
+    static std::atomic<unsigned long> evaluations{0};
+    s.evaluation = ++evaluations;
     // The first constant load (gravity's weights) starts the sum in the
     // pass that would zero it; the others add theirs in the list's order.
     const std::vector<double> *lx = nullptr, *ly = nullptr;
@@ -68,6 +70,7 @@ namespace fdem
     for (auto *c : contributors)
       if (c != first_load)
         c->add_forces(s, dt);
+    s.evaluation = 0;
   }
 
   // Long on purpose: the hot loop kept in one piece for the compiler.

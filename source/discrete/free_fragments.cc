@@ -89,6 +89,7 @@ namespace fdem
     // Free fragments in the order of their labels.
     std::vector<int> index(distinct.size(), -1);
     labels.clear();
+    shared_for.clear();
     for (std::size_t r = 0; r < distinct.size(); ++r)
       if (!has_support[r])
         {
@@ -138,7 +139,26 @@ namespace fdem
                               std::vector<Rigid>      &out) const
   {
     out.resize(labels.size());
+    const unsigned long e = s.evaluation;
+    if (e != 0 && shared_for.size() != labels.size())
+      {
+        shared.assign(labels.size(), Rigid());
+        shared_for.assign(labels.size(), 0);
+      }
     for_wanted(labels.size(), want, [&](const std::size_t f) {
+      auto &r = out[f];
+      if (e != 0 && shared_for[f] == e)
+        {
+          const Rigid &c = shared[f];
+          r.M            = c.M;
+          r.I            = c.I;
+          r.x            = c.x;
+          r.y            = c.y;
+          r.vx           = c.vx;
+          r.vy           = c.vy;
+          r.omega        = c.omega;
+          return;
+        }
       // Moments about the first node (one pass; no cancellation for a
       // fragment far from the origin).
       const unsigned int i0 = nodes_[begin_[f]];
@@ -157,7 +177,6 @@ namespace fdem
           mr2 += m * (x * x + y * y);
           l += m * (x * s.vy[i] - y * s.vx[i]);
         }
-      auto &r         = out[f];
       r.M             = M;
       r.vx            = px / M;
       r.vy            = py / M;
@@ -167,6 +186,11 @@ namespace fdem
       // Parallel axes: about the centre of mass.
       r.I     = mr2 - M * (cx * cx + cy * cy);
       r.omega = r.I > 0 ? (l - (cx * py - cy * px)) / r.I : 0;
+      if (e != 0)
+        {
+          shared[f]     = r;
+          shared_for[f] = e;
+        }
     });
   }
 

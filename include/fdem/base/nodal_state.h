@@ -22,6 +22,12 @@ namespace fdem
 
     double        time = 0; // [s]
     unsigned long step = 0;
+    // The force evaluation in progress (CentralDifference::compute_forces
+    // numbers each one, unique in the process), 0 outside one. Within one
+    // evaluation the positions and velocities do not change, so what the
+    // contributors derive from them may be shared among them (the free
+    // fragments' rigid states: FreeFragments::rigid_states).
+    unsigned long evaluation = 0;
 
     std::size_t
     n_nodes() const

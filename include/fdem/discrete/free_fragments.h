@@ -90,7 +90,11 @@ namespace fdem
       double ax = 0, ay = 0, alpha = 0;
     };
     // The rigid-body motion of the free fragments with want[f] (all if
-    // want is empty) at state s; others are left as they are.
+    // want is empty) at state s; others are left as they are. Within one
+    // force evaluation (s.evaluation) a fragment's state is computed once
+    // and handed to every caller: the contact's damping and the vibration
+    // damping each took it, a pass over the planar slide's 4,000 block
+    // nodes each.
     void
     rigid_states(const NodalState        &s,
                  const std::vector<char> &want,
@@ -105,11 +109,14 @@ namespace fdem
                   std::vector<Rigid>      &out) const;
 
   private:
-    std::vector<std::uint32_t> label_of_node;
-    std::vector<int>           fragment_of_node;
-    std::vector<std::uint32_t> labels;
-    std::vector<unsigned int>  nodes_, begin_;
-    std::vector<double>        omega1;
+    // The rigid states of the evaluation shared_for[f] (0: none).
+    mutable std::vector<Rigid>         shared;
+    mutable std::vector<unsigned long> shared_for;
+    std::vector<std::uint32_t>         label_of_node;
+    std::vector<int>                   fragment_of_node;
+    std::vector<std::uint32_t>         labels;
+    std::vector<unsigned int>          nodes_, begin_;
+    std::vector<double>                omega1;
   };
 } // namespace fdem
 
