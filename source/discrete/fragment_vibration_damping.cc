@@ -21,16 +21,20 @@ namespace fdem
   void
   FragmentVibrationDamping::add_forces(NodalState &s, const double dt)
   {
-    power_old = 0;
-    last_dt   = dt;
-    std::fill(force.begin(), force.end(), 0.);
-    if (!fragments || fragments->n_free() == 0 || !(dt > 0))
+    power_old             = 0;
+    last_dt               = dt;
+    const unsigned int nf = fragments ? fragments->n_free() : 0;
+    damped.assign(nf, 0);
+    if (nf == 0 || !(dt > 0))
       return;
     fragments->rigid_states(s, {}, rigid);
-    const auto        &nodes = fragments->nodes();
-    const unsigned int nf    = fragments->n_free();
-    damped.assign(nf, 0);
-    // Fragments share no nodes: on the threads, fragment by fragment.
+    const auto &nodes = fragments->nodes();
+    power.assign(nf, 0.);
+    // Fragments share no nodes: on the threads, fragment by fragment, each
+    // fragment's power summed in its node order as its forces are made
+    // (a second pass over the nodes did it in one sum), and the fragments'
+    // added in their order: the same for any thread count. The forces of
+    // the fragments not damped are not kept: end_step() passes over them.
     parallel::for_range(
       nf,
       [&](const std::size_t f0, const std::size_t f1) {
@@ -42,6 +46,7 @@ namespace fdem
               continue;
             damped[f]     = 1;
             const auto &r = rigid[f];
+            double      p = 0;
             for (unsigned int k = fragments->begin(f); k < fragments->end(f);
                  ++k)
               {
@@ -54,18 +59,14 @@ namespace fdem
                 s.fy[i] += gy;
                 force[2 * k]     = gx;
                 force[2 * k + 1] = gy;
+                p += gx * s.vx[i] + gy * s.vy[i];
               }
+            power[f] = p;
           }
       },
       FreeFragments::fragments_per_chunk);
-    // The power summed node by node in fragment order, as one loop would.
     for (unsigned int f = 0; f < nf; ++f)
-      if (damped[f])
-        for (unsigned int k = fragments->begin(f); k < fragments->end(f); ++k)
-          {
-            const unsigned int i = nodes[k];
-            power_old += force[2 * k] * s.vx[i] + force[2 * k + 1] * s.vy[i];
-          }
+      power_old += power[f];
   }
 
   void
@@ -73,12 +74,19 @@ namespace fdem
   {
     if (!fragments || fragments->n_free() == 0)
       return;
-    // The work with the mean of the old and new half-step velocities.
+    // The work with the mean of the old and new half-step velocities (the
+    // fragments damped in the step, each summed in its node order).
     const auto &nodes     = fragments->nodes();
     double      power_new = 0;
-    for (std::size_t k = 0; k < nodes.size(); ++k)
-      power_new +=
-        force[2 * k] * s.vx[nodes[k]] + force[2 * k + 1] * s.vy[nodes[k]];
+    for (unsigned int f = 0; f < damped.size(); ++f)
+      if (damped[f])
+        {
+          double p = 0;
+          for (unsigned int k = fragments->begin(f); k < fragments->end(f); ++k)
+            p +=
+              force[2 * k] * s.vx[nodes[k]] + force[2 * k + 1] * s.vy[nodes[k]];
+          power_new += p;
+        }
     dissipated -= 0.5 * (power_old + power_new) * last_dt;
   }
 

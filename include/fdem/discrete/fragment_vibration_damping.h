@@ -61,6 +61,7 @@ namespace fdem
     std::vector<FreeFragments::Rigid> rigid;
     std::vector<char>                 damped; // per fragment, this step
     std::vector<double>               force;  // per free node (x, y)
+    std::vector<double>               power;  // per fragment, this step
     double                            power_old = 0, last_dt = 0;
     double                            dissipated = 0;
   };
