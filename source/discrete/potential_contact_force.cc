@@ -341,29 +341,32 @@ namespace fdem
                       w.power_old = gx * s.vx[p] + gy * s.vy[p];
                     }
                 };
+              // The normal force, and the tangential force at the pair's
+              // point (on c through its barycentric coordinates, on t
+              // against them), added to each node as one force: twelve
+              // scattered additions a pair were six too many.
+              const double gx = om * T * tx;
+              const double gy = om * T * ty;
               for (unsigned int i = 0; i < 6; ++i)
                 {
                   const unsigned int p = i < 3 ? tc.point[i] : tt.point[i - 3];
-                  add_w(p, scale * r.f[i][0], scale * r.f[i][1]);
+                  const double       c = i < 3 ? r.bc[i] : -r.bt[i - 3];
+                  add_w(p,
+                        scale * r.f[i][0] + c * gx,
+                        scale * r.f[i][1] + c * gy);
                   if (scale < 1 && p < nn)
                     {
-                      const double gx = (1 - scale) * r.f[i][0],
-                                   gy = (1 - scale) * r.f[i][1];
+                      const double hx = (1 - scale) * r.f[i][0],
+                                   hy = (1 - scale) * r.f[i][1];
                       NodalForce &f   = out.removed.emplace_back();
                       f.node          = p;
-                      f.gx            = gx;
-                      f.gy            = gy;
-                      f.power_old     = gx * s.vx[p] + gy * s.vy[p];
+                      f.gx            = hx;
+                      f.gy            = hy;
+                      f.power_old     = hx * s.vx[p] + hy * s.vy[p];
                     }
                 }
-              // Tangential forces at the pair's point, on c through its
-              // barycentric coordinates, on t against them.
-              const double gx = om * T * tx;
-              const double gy = om * T * ty;
               for (unsigned int i = 0; i < 3; ++i)
                 {
-                  add_w(tc.point[i], r.bc[i] * gx, r.bc[i] * gy);
-                  add_w(tt.point[i], -r.bt[i] * gx, -r.bt[i] * gy);
                   if (tc.point[i] < nn)
                     {
                       auto &l  = out.levers.emplace_back();
