@@ -390,7 +390,6 @@ namespace fdem
         if (v.capacity() > 64 && v.capacity() > 4 * v.size())
           v.shrink_to_fit();
       };
-      trim(*out.adds);
       trim(out.wall_adds);
       trim(out.removed);
       trim(out.levers);
@@ -402,6 +401,7 @@ namespace fdem
     const std::size_t n_chunks = contact_chunks.size();
     const std::size_t batch    = std::min(n_chunks, chunks_per_batch);
     batch_adds.resize(std::max<std::size_t>(batch, 1));
+    batch_adds_peak.assign(batch_adds.size(), 0);
     walls_.clear_step();
     for (std::size_t c0 = 0; c0 < n_chunks; c0 += batch)
       {
@@ -421,6 +421,8 @@ namespace fdem
             walls_.append(c.wall_adds);
             if (c.overlap.a > largest_overlap_.a)
               largest_overlap_ = c.overlap;
+            auto &peak = batch_adds_peak[ic % batch_adds.size()];
+            peak       = std::max(peak, c.adds->size());
             for (const auto &a : *c.adds)
               {
                 fx[a.node] += a.gx;
@@ -436,6 +438,15 @@ namespace fdem
               pd.dc.levers = c.levers.data();
           }
       }
+    // A batch's list of nodal forces serves several chunks of different
+    // sizes in a step: it gives back its memory only if it is far larger
+    // than the largest of them. (Trimmed to each chunk as it was, the
+    // lists were freed and grown again at every step: on two threads
+    // malloc and free were 5 % of the rubble's step.)
+    for (std::size_t b = 0; b < batch_adds.size(); ++b)
+      if (batch_adds[b].capacity() > 64 &&
+          batch_adds[b].capacity() > 4 * batch_adds_peak[b])
+        batch_adds[b].shrink_to_fit();
     for (const auto &c : contact_chunks)
       for (const auto &pd : c.pend)
         sum_normal += pd.dc.N;

@@ -367,6 +367,8 @@ namespace fdem
     // two threads they were a tenth of a cracking body's memory).
     static constexpr std::size_t       chunks_per_batch = 256;
     std::vector<std::vector<NodalAdd>> batch_adds;
+    // The largest list each of them held this step.
+    std::vector<std::size_t> batch_adds_peak;
 
     double dissipated_friction = 0, dissipated_impact = 0, dissipated_joint = 0;
     RigidBodyContactDamping                         rigid_damping;
