@@ -442,7 +442,7 @@ namespace fdem
     // sizes in a step: it gives back its memory only if it is far larger
     // than the largest of them. (Trimmed to each chunk as it was, the
     // lists were freed and grown again at every step: on two threads
-    // malloc and free were 5 % of the rubble's step.)
+    // malloc and free were 3.7 % of the rubble's samples, 0.8 % after.)
     for (std::size_t b = 0; b < batch_adds.size(); ++b)
       if (batch_adds[b].capacity() > 64 &&
           batch_adds[b].capacity() > 4 * batch_adds_peak[b])
